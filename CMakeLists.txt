@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(baxter_draw VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the twin must run far faster than real time.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
+
+find_package(mujoco QUIET)
+find_package(roscpp QUIET)
+if(mujoco_FOUND)
+  set(_mujoco_default ON)
+else()
+  set(_mujoco_default OFF)
+endif()
+if(roscpp_FOUND)
+  set(_ros_default ON)
+else()
+  set(_ros_default OFF)
+endif()
+option(BAXTER_WITH_MUJOCO "Build the MuJoCo simulation backend (sim/)" ${_mujoco_default})
+option(BAXTER_WITH_ROS "Build the ROS backend for the real Baxter (hw/)" ${_ros_default})
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(BAXTER_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+
+# Where the programs find the model files when run from the build tree.
+set(BAXTER_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(src)
+if(BAXTER_WITH_MUJOCO)
+  add_subdirectory(sim)
+endif()
+if(BAXTER_WITH_ROS)
+  add_subdirectory(hw)
+endif()
+add_subdirectory(tools)
+
+if(BAXTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+message(STATUS "baxter-draw: MuJoCo backend ${BAXTER_WITH_MUJOCO}, ROS backend ${BAXTER_WITH_ROS}, tests ${BAXTER_BUILD_TESTS}")

@@ -1,0 +1,336 @@
+#include "mjcf_writer.h"
+
+#include <urdf_parser/urdf_parser.h>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "robot_model.h"
+#include "text_file.h"
+
+namespace baxter {
+
+namespace {
+
+std::string num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+std::string vec(double a, double b, double c) { return num(a) + " " + num(b) + " " + num(c); }
+
+std::string vec(const Eigen::Vector3d& v) { return vec(v.x(), v.y(), v.z()); }
+
+std::string quat(const Eigen::Quaterniond& q) {
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+std::string posQuat(const urdf::Pose& pose) {
+  double x = 0, y = 0, z = 0, w = 1;
+  pose.rotation.getQuaternion(x, y, z, w);
+  return "pos=\"" + vec(pose.position.x, pose.position.y, pose.position.z) + "\" quat=\"" +
+         quat(Eigen::Quaterniond(w, x, y, z).normalized()) + "\"";
+}
+
+std::string posQuat(const Eigen::Isometry3d& pose) {
+  return "pos=\"" + vec(pose.translation()) + "\" quat=\"" + quat(Eigen::Quaterniond(pose.linear())) + "\"";
+}
+
+bool isArmJoint(const std::string& name) {
+  for (const std::string side : {"left", "right"}) {
+    for (const std::string& joint : armJointNames(side)) {
+      if (joint == name) return true;
+    }
+  }
+  return false;
+}
+
+int armJointIndex(const std::string& name) {
+  const std::string suffix = name.substr(name.find('_') + 1);
+  const char* names[] = {"s0", "s1", "e0", "e1", "w0", "w1", "w2"};
+  for (int i = 0; i < kArmJoints; ++i) {
+    if (suffix == names[i]) return i;
+  }
+  return -1;
+}
+
+class Writer {
+ public:
+  Writer(const std::string& urdf_path, const JointPoses& poses, const MjcfOptions& options)
+      : urdf_path_(urdf_path), poses_(poses), options_(options) {
+    const std::string xml = readTextFile(urdf_path, "robot description");
+    urdf_ = urdf::parseURDF(xml);
+    if (!urdf_) throw std::runtime_error(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
+    robot_ = RobotModel::fromUrdfString(xml, urdf_path);
+  }
+
+  std::string build() {
+    std::ostringstream out;
+    out << "<!-- Generated from " << urdf_path_ << " by baxter-draw; do not edit. -->\n";
+    out << "<mujoco model=\"baxter_draw\">\n";
+    out << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n";
+    out << "  <option timestep=\"" << num(options_.timestep)
+        << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" cone=\"pyramidal\"/>\n";
+    const CameraIntrinsics& camera = options_.scene.left_hand_camera;
+    const int offwidth = std::max(1280, camera.width);
+    const int offheight = std::max(800, camera.height);
+    out << "  <visual>\n"
+        << "    <quality shadowsize=\"0\" offsamples=\"0\"/>\n"
+        << "    <global offwidth=\"" << offwidth << "\" offheight=\"" << offheight << "\"/>\n"
+        << "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.35 0.35 0.35\" specular=\"0 0 0\"/>\n"
+        << "    <map znear=\"0.01\" zfar=\"20\"/>\n"
+        << "  </visual>\n";
+    writeAssets(out);
+    out << "  <default>\n"
+        << "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"
+        << "  </default>\n";
+    out << "  <worldbody>\n";
+    if (options_.include_scene) {
+      out << "    <light name=\"ceiling\" directional=\"true\" castshadow=\"false\" pos=\"0.6 0 3\" "
+             "dir=\"0 0 -1\" diffuse=\"0.6 0.6 0.6\" specular=\"0 0 0\"/>\n";
+      out << "    <camera name=\"" << kOverviewCameraName
+          << "\" pos=\"2.3 -1.6 1.2\" xyaxes=\"0.57 0.82 0 -0.33 0.23 0.91\" fovy=\"45\"/>\n";
+    }
+    writeLink(out, urdf_->getRoot(), nullptr, 2);
+    if (options_.include_scene) writeScene(out);
+    out << "  </worldbody>\n";
+    writeTendonsAndActuators(out);
+    writeKeyframes(out);
+    out << "</mujoco>\n";
+    return out.str();
+  }
+
+ private:
+  void writeAssets(std::ostringstream& out) {
+    out << "  <asset>\n";
+    for (const auto& [name, material] : urdf_->materials_) {
+      out << "    <material name=\"" << name << "\" rgba=\""
+          << vec(material->color.r, material->color.g, material->color.b) << " " << num(material->color.a)
+          << "\" specular=\"0.1\"/>\n";
+    }
+    if (options_.include_scene) {
+      const SheetConfig& sheet = options_.scene.sheet;
+      const int width = static_cast<int>(std::lround(sheet.width * 1000 * sheet.texture_px_per_mm));
+      const int height = static_cast<int>(std::lround(sheet.height * 1000 * sheet.texture_px_per_mm));
+      out << "    <texture name=\"" << kPaperTextureName << "\" type=\"2d\" builtin=\"flat\" rgb1=\"1 1 1\" "
+          << "rgb2=\"1 1 1\" width=\"" << width << "\" height=\"" << height << "\"/>\n";
+      out << "    <material name=\"paper\" texture=\"" << kPaperTextureName
+          << "\" texrepeat=\"1 1\" texuniform=\"false\" specular=\"0\" shininess=\"0\" reflectance=\"0\"/>\n";
+      out << "    <material name=\"table\" rgba=\"0.55 0.42 0.30 1\" specular=\"0\"/>\n";
+      out << "    <material name=\"board\" rgba=\"0.30 0.30 0.32 1\" specular=\"0\"/>\n";
+      out << "    <material name=\"floor\" rgba=\"0.45 0.45 0.45 1\" specular=\"0\"/>\n";
+    }
+    out << "  </asset>\n";
+  }
+
+  void writeGeometry(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                     const std::string& indent) {
+    int index = 0;
+    for (const auto& visual : link->visual_array) {
+      if (!visual || !visual->geometry) continue;
+      std::string shape;
+      switch (visual->geometry->type) {
+        case urdf::Geometry::SPHERE: {
+          const auto& s = static_cast<const urdf::Sphere&>(*visual->geometry);
+          shape = "type=\"sphere\" size=\"" + num(s.radius) + "\"";
+          break;
+        }
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*visual->geometry);
+          shape = "type=\"box\" size=\"" + vec(b.dim.x / 2, b.dim.y / 2, b.dim.z / 2) + "\"";
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = static_cast<const urdf::Cylinder&>(*visual->geometry);
+          shape = "type=\"cylinder\" size=\"" + num(c.radius) + " " + num(c.length / 2) + "\"";
+          break;
+        }
+        default:
+          throw std::runtime_error(urdf_path_ + ": link '" + link->name +
+                                   "' has a mesh; the project's model uses primitives only");
+      }
+      out << indent << "<geom name=\"" << link->name << "_visual_" << index++ << "\" " << shape << " "
+          << posQuat(visual->origin);
+      if (!visual->material_name.empty()) out << " material=\"" << visual->material_name << "\"";
+      out << "/>\n";
+    }
+  }
+
+  void writeInertial(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                     const std::string& indent) {
+    if (!link->inertial) return;
+    // MuJoCo takes a full tensor only in body axes: rotate it there.
+    const LinkInertial& in = *robot_.link(link->name).inertial;
+    const Eigen::Matrix3d& i = in.inertia;
+    out << indent << "<inertial pos=\"" << vec(in.center_of_mass) << "\" mass=\"" << num(in.mass)
+        << "\" fullinertia=\"" << num(i(0, 0)) << " " << num(i(1, 1)) << " " << num(i(2, 2)) << " "
+        << num(i(0, 1)) << " " << num(i(0, 2)) << " " << num(i(1, 2)) << "\"/>\n";
+  }
+
+  void writeLink(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                 const urdf::JointConstSharedPtr& parent_joint, int depth) {
+    const std::string indent(2 * depth, ' ');
+    const std::string inner(2 * depth + 2, ' ');
+    const bool moving = parent_joint && (parent_joint->type == urdf::Joint::REVOLUTE ||
+                                         parent_joint->type == urdf::Joint::CONTINUOUS);
+    if (parent_joint && parent_joint->type != urdf::Joint::FIXED && !moving) {
+      throw std::runtime_error(urdf_path_ + ": joint '" + parent_joint->name +
+                               "' is neither fixed nor revolute; the generator supports only those");
+    }
+    const bool elastic = moving && options_.series_elastic && isArmJoint(parent_joint->name);
+    const std::string origin =
+        parent_joint ? posQuat(parent_joint->parent_to_joint_origin_transform) : "pos=\"0 0 0\"";
+    if (elastic) writeRotor(out, parent_joint, origin, indent, inner);
+
+    out << indent << "<body name=\"" << link->name << "\" " << origin << ">\n";
+    writeInertial(out, link, inner);
+    if (moving) {
+      const JointDescription& j = robot_.joint(parent_joint->name);
+      out << inner << "<joint name=\"" << j.name << "\" type=\"hinge\" axis=\"" << vec(j.axis) << "\"";
+      if (parent_joint->type == urdf::Joint::REVOLUTE) {
+        out << " limited=\"true\" range=\"" << num(j.lower_limit) << " " << num(j.upper_limit) << "\"";
+      }
+      out << " damping=\"" << num(j.damping) << "\" frictionloss=\"" << num(j.friction) << "\"/>\n";
+      joint_order_.push_back(j.name);
+      if (!elastic && isArmJoint(j.name)) actuated_.push_back({j.name, j.name});
+    }
+    // Every frame gets a site so that its pose and Jacobian can be read.
+    out << inner << "<site name=\"" << link->name << "\" size=\"0.005\" group=\"5\"/>\n";
+    writeGeometry(out, link, inner);
+    if (link->name == "left_hand_camera" && options_.include_scene) {
+      // MuJoCo cameras look down their -z axis with y up: turn the optical
+      // frame (z forward, y down) half a turn about x.
+      const CameraIntrinsics& c = options_.scene.left_hand_camera;
+      const double fovy = 2.0 * std::atan(0.5 * c.height / c.fy) * 180.0 / M_PI;
+      out << inner << "<camera name=\"" << kLeftHandCameraName << "\" pos=\"0 0 0\" quat=\"0 1 0 0\" fovy=\""
+          << num(fovy) << "\"/>\n";
+    }
+    if (link->name.size() > 8 && link->name.compare(link->name.size() - 8, 8, "_pen_tip") == 0) {
+      // The felt tip's contact: a sphere whose lowest point is the pen tip.
+      out << inner << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
+          << "pos=\"0 0 -0.0025\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"0.3 0.005 0.0001\" "
+          << "solref=\"0.004 1\" solimp=\"0.9 0.95 0.001\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
+    }
+    for (const auto& child : link->child_links) writeLink(out, child, child->parent_joint, depth + 1);
+    out << indent << "</body>\n";
+  }
+
+  void writeRotor(std::ostringstream& out, const urdf::JointConstSharedPtr& joint, const std::string& origin,
+                  const std::string& indent, const std::string& inner) {
+    const int index = armJointIndex(joint->name);
+    const SeriesElasticConfig& sea = options_.actuators;
+    const JointDescription& j = robot_.joint(joint->name);
+    const std::string motor = joint->name + kMotorJointSuffix;
+    out << indent << "<body name=\"" << joint->name << "_rotor\" " << origin << ">\n";
+    out << inner << "<inertial pos=\"0 0 0\" mass=\"0.0001\" diaginertia=\"1e-08 1e-08 1e-08\"/>\n";
+    out << inner << "<joint name=\"" << motor << "\" type=\"hinge\" axis=\"" << vec(j.axis)
+        << "\" armature=\"" << num(sea.motor_armature[index]) << "\" damping=\""
+        << num(sea.motor_damping[index]) << "\"/>\n";
+    out << indent << "</body>\n";
+    joint_order_.push_back(motor);
+    springs_.push_back(joint->name);
+    actuated_.push_back({joint->name, motor});
+  }
+
+  void writeScene(std::ostringstream& out) {
+    const TableConfig& table = options_.scene.table;
+    const SheetConfig& sheet = options_.scene.sheet;
+    const double table_thickness = 0.04;
+    out << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" pos=\"0 0 -0.93\" material=\"floor\" "
+           "group=\"0\"/>\n";
+    out << "    <body name=\"table\" pos=\""
+        << vec(table.center_x, table.center_y, table.top_height - table_thickness / 2) << "\">\n";
+    out << "      <geom name=\"table_top\" type=\"box\" size=\""
+        << vec(table.length_x / 2, table.width_y / 2, table_thickness / 2)
+        << "\" material=\"table\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n";
+    out << "    </body>\n";
+    // The sheet body is the sheet frame o (z into the paper).
+    out << "    <body name=\"sheet\" " << posQuat(sheet.robotMsheet()) << ">\n";
+    out << "      <site name=\"sheet\" size=\"0.005\" group=\"5\"/>\n";
+    out << "      <geom name=\"paper\" type=\"box\" size=\""
+        << vec(sheet.width / 2, sheet.height / 2, sheet.paper_thickness / 2) << "\" pos=\""
+        << vec(0, 0, sheet.paper_thickness / 2)
+        << "\" material=\"paper\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0.3 0.005 "
+           "0.0001\"/>\n";
+    out << "      <geom name=\"board\" type=\"box\" size=\""
+        << vec(sheet.width / 2 + 0.02, sheet.height / 2 + 0.02, sheet.board_thickness / 2) << "\" pos=\""
+        << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2)
+        << "\" material=\"board\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n";
+    out << "    </body>\n";
+  }
+
+  void writeTendonsAndActuators(std::ostringstream& out) {
+    if (!springs_.empty()) {
+      out << "  <tendon>\n";
+      for (const std::string& joint : springs_) {
+        const int index = armJointIndex(joint);
+        out << "    <fixed name=\"" << joint << kSpringTendonSuffix << "\" stiffness=\""
+            << num(options_.actuators.spring_stiffness[index]) << "\" damping=\""
+            << num(options_.actuators.spring_damping[index]) << "\" springlength=\"0\">\n"
+            << "      <joint joint=\"" << joint << "\" coef=\"1\"/>\n"
+            << "      <joint joint=\"" << joint << kMotorJointSuffix << "\" coef=\"-1\"/>\n"
+            << "    </fixed>\n";
+      }
+      out << "  </tendon>\n";
+    }
+    out << "  <actuator>\n";
+    for (const auto& [name, joint] : actuated_) {
+      const double effort = robot_.joint(name).effort_limit;
+      out << "    <motor name=\"" << name << "\" joint=\"" << joint << "\" gear=\"1\" ctrllimited=\"true\" "
+          << "ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"/>\n";
+    }
+    out << "  </actuator>\n";
+  }
+
+  void writeKeyframes(std::ostringstream& out) {
+    out << "  <keyframe>\n";
+    const ArmChain left = robot_.armChain("base", "left_hand");
+    const ArmChain right = robot_.armChain("base", "right_hand");
+    for (const std::string& name : poses_.names()) {
+      const BothArms& arms = poses_.get(name);
+      // Motors are wound up by the spring deflection that holds the arm
+      // against gravity, so the arm starts at rest.
+      const JointVector left_gravity = left.gravityTorques(arms.left);
+      const JointVector right_gravity = right.gravityTorques(arms.right);
+      std::map<std::string, double> values;
+      for (int i = 0; i < kArmJoints; ++i) {
+        const std::string l = armJointNames("left")[i];
+        const std::string r = armJointNames("right")[i];
+        values[l] = arms.left[i];
+        values[r] = arms.right[i];
+        const double k = options_.actuators.spring_stiffness[i];
+        values[l + kMotorJointSuffix] = arms.left[i] + left_gravity[i] / k;
+        values[r + kMotorJointSuffix] = arms.right[i] + right_gravity[i] / k;
+      }
+      out << "    <key name=\"" << name << "\" qpos=\"";
+      for (size_t i = 0; i < joint_order_.size(); ++i) {
+        auto it = values.find(joint_order_[i]);
+        out << (i ? " " : "") << num(it == values.end() ? 0.0 : it->second);
+      }
+      out << "\"/>\n";
+    }
+    out << "  </keyframe>\n";
+  }
+
+  std::string urdf_path_;
+  const JointPoses& poses_;
+  MjcfOptions options_;
+  urdf::ModelInterfaceSharedPtr urdf_;
+  RobotModel robot_;
+  std::vector<std::string> joint_order_;
+  std::vector<std::string> springs_;
+  std::vector<std::pair<std::string, std::string>> actuated_;  // actuator name, joint
+};
+
+}  // namespace
+
+std::string buildMjcf(const std::string& urdf_path, const JointPoses& poses, const MjcfOptions& options) {
+  return Writer(urdf_path, poses, options).build();
+}
+
+}  // namespace baxter

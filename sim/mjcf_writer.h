@@ -1,0 +1,38 @@
+// Builds the MuJoCo model (MJCF text) of Baxter, its pen, the table and the
+// sheet from the project's URDF and a scene description, so that no figure
+// of the robot is typed twice.
+#pragma once
+
+#include <string>
+
+#include "joint_poses.h"
+#include "scene_config.h"
+
+namespace baxter {
+
+// What to put in the generated model.
+struct MjcfOptions {
+  // Series elastic actuators (motor side, spring, link side) on every arm
+  // joint; false gives the rigid arm used by the parity tests.
+  bool series_elastic = true;
+  // Table, drawing board, sheet, lights and cameras.
+  bool include_scene = true;
+  double timestep = 0.001;  // s
+  SceneConfig scene;
+  SeriesElasticConfig actuators;
+};
+
+// MJCF text for MuJoCo 2.2 from a URDF file, with the named poses written as
+// keyframes; throws naming the file on any error.
+std::string buildMjcf(const std::string& urdf_path, const JointPoses& poses, const MjcfOptions& options);
+
+// Name of the sheet's texture in the generated model.
+inline constexpr const char* kPaperTextureName = "paper";
+// Name of the hand camera and the overview camera in the generated model.
+inline constexpr const char* kLeftHandCameraName = "left_hand_camera";
+inline constexpr const char* kOverviewCameraName = "overview";
+// Suffix of the motor-side hinge and of the spring tendon of an arm joint.
+inline constexpr const char* kMotorJointSuffix = "_motor";
+inline constexpr const char* kSpringTendonSuffix = "_spring";
+
+}  // namespace baxter

@@ -1,0 +1,141 @@
+#include "twin_scene.h"
+
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "model_files.h"
+#include "offscreen_renderer.h"
+
+namespace baxter {
+
+TwinScene::TwinScene(TwinSceneOptions options) : options_(std::move(options)) {
+  if (options_.urdf_path.empty()) options_.urdf_path = defaultUrdfPath();
+  if (options_.poses_path.empty()) options_.poses_path = defaultPosesPath();
+  robot_ = RobotModel::fromUrdfFile(options_.urdf_path);
+  poses_ = JointPoses::load(options_.poses_path);
+  mjcf_ = buildMjcf(options_.urdf_path, poses_, options_.mjcf);
+  model_ = loadMjcf(mjcf_, "model generated from " + options_.urdf_path, &warnings_);
+  data_ = MjDataPtr(mj_makeData(model_.get()));
+  if (options_.mjcf.include_scene) paintPaper();
+  mj_forward(model_.get(), data_.get());
+}
+
+TwinScene::~TwinScene() = default;
+
+void TwinScene::resetToPose(const std::string& pose_name) {
+  const int key = mujocoId(model_.get(), mjOBJ_KEY, pose_name);
+  mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  mj_forward(model_.get(), data_.get());
+}
+
+namespace {
+
+std::array<int, kArmJoints> addresses(const mjModel* m, const std::string& side, const std::string& suffix,
+                                      bool dof) {
+  std::array<int, kArmJoints> out{};
+  const std::vector<std::string> names = armJointNames(side);
+  for (int i = 0; i < kArmJoints; ++i) {
+    const int joint = mujocoId(m, mjOBJ_JOINT, names[i] + suffix);
+    out[i] = dof ? m->jnt_dofadr[joint] : m->jnt_qposadr[joint];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::array<int, kArmJoints> TwinScene::armQposAddresses(const std::string& side) const {
+  return addresses(model_.get(), side, "", false);
+}
+
+std::array<int, kArmJoints> TwinScene::armDofAddresses(const std::string& side) const {
+  return addresses(model_.get(), side, "", true);
+}
+
+std::array<int, kArmJoints> TwinScene::motorQposAddresses(const std::string& side) const {
+  return addresses(model_.get(), side, kMotorJointSuffix, false);
+}
+
+std::array<int, kArmJoints> TwinScene::motorDofAddresses(const std::string& side) const {
+  return addresses(model_.get(), side, kMotorJointSuffix, true);
+}
+
+std::array<int, kArmJoints> TwinScene::actuatorIds(const std::string& side) const {
+  std::array<int, kArmJoints> out{};
+  const std::vector<std::string> names = armJointNames(side);
+  for (int i = 0; i < kArmJoints; ++i) out[i] = mujocoId(model_.get(), mjOBJ_ACTUATOR, names[i]);
+  return out;
+}
+
+JointVector TwinScene::armPositions(const std::string& side) const {
+  const auto adr = armQposAddresses(side);
+  JointVector q;
+  for (int i = 0; i < kArmJoints; ++i) q[i] = data_->qpos[adr[i]];
+  return q;
+}
+
+cv::Point2d TwinScene::paperPixel(const Eigen::Vector2d& sheet_point) const {
+  const SheetConfig& sheet = options_.mjcf.scene.sheet;
+  const double px_per_m = sheet.texture_px_per_mm * 1000.0;
+  return {(sheet_point.x() + sheet.width / 2) * px_per_m - 0.5,
+          (sheet_point.y() + sheet.height / 2) * px_per_m - 0.5};
+}
+
+void TwinScene::paintPaper() {
+  const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
+  paper_.create(model_->tex_height[texture], model_->tex_width[texture], CV_8UC3);
+  paper_.setTo(cv::Scalar(255, 255, 255));
+  const SheetConfig& sheet = options_.mjcf.scene.sheet;
+  const double radius_px = sheet.dot_diameter / 2 * sheet.texture_px_per_mm * 1000.0;
+  // Sub-pixel circles: OpenCV's shift argument carries 4 fractional bits.
+  constexpr int kShift = 4;
+  for (const Eigen::Vector3d& dot : sheet.dotCenters()) {
+    const cv::Point2d centre = paperPixel(dot.head<2>());
+    cv::circle(paper_, cv::Point(cvRound(centre.x * (1 << kShift)), cvRound(centre.y * (1 << kShift))),
+               cvRound(radius_px * (1 << kShift)), cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA, kShift);
+  }
+  paper_dirty_ = true;
+}
+
+void TwinScene::paperChanged() { paper_dirty_ = true; }
+
+OffscreenRenderer& TwinScene::renderer() {
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get());
+  if (paper_dirty_ && !paper_.empty()) {
+    // MuJoCo's 2D texture on a box face: texture row 0 lies along the face's
+    // -y edge... the mapping is fixed by the render test (tests/render).
+    const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
+    cv::Mat rgb;
+    cv::cvtColor(paper_, rgb, cv::COLOR_BGR2RGB);
+    cv::flip(rgb, rgb, 0);
+    std::memcpy(model_->tex_rgb + model_->tex_adr[texture], rgb.data, rgb.total() * 3);
+    renderer_->uploadTexture(model_.get(), texture);
+    paper_dirty_ = false;
+  }
+  return *renderer_;
+}
+
+cv::Mat TwinScene::renderLeftHandCamera() {
+  OffscreenRenderer& r = renderer();
+  cv::Mat image;
+  r.renderCamera(model_.get(), data_.get(), mujocoId(model_.get(), mjOBJ_CAMERA, kLeftHandCameraName),
+                 options_.mjcf.scene.left_hand_camera, image);
+  return image;
+}
+
+cv::Mat TwinScene::renderOverview(int width, int height) {
+  OffscreenRenderer& r = renderer();
+  const int camera = mujocoId(model_.get(), mjOBJ_CAMERA, kOverviewCameraName);
+  CameraIntrinsics intrinsics;
+  intrinsics.width = width;
+  intrinsics.height = height;
+  const double fovy = model_->cam_fovy[camera] * M_PI / 180.0;
+  intrinsics.fy = intrinsics.fx = 0.5 * height / std::tan(fovy / 2);
+  intrinsics.cx = (width - 1) / 2.0;
+  intrinsics.cy = (height - 1) / 2.0;
+  cv::Mat image;
+  r.renderCamera(model_.get(), data_.get(), camera, intrinsics, image);
+  return image;
+}
+
+}  // namespace baxter

@@ -1,0 +1,87 @@
+// The simulated world as one object: Baxter (series elastic or rigid), the
+// table and the sheet with its dots, built from the URDF and a scene
+// description, with cameras rendered on request.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "joint_poses.h"
+#include "mjcf_writer.h"
+#include "mujoco_model.h"
+#include "robot_model.h"
+
+namespace baxter {
+
+class OffscreenRenderer;
+
+// Where the model comes from and what goes in it.
+struct TwinSceneOptions {
+  std::string urdf_path;   // default: models/baxter.urdf
+  std::string poses_path;  // default: models/poses.yaml
+  MjcfOptions mjcf;
+};
+
+class TwinScene {
+ public:
+  explicit TwinScene(TwinSceneOptions options = {});
+  ~TwinScene();
+  TwinScene(const TwinScene&) = delete;
+  TwinScene& operator=(const TwinScene&) = delete;
+
+  mjModel* model() const { return model_.get(); }
+  mjData* data() const { return data_.get(); }
+  const RobotModel& robot() const { return robot_; }
+  const JointPoses& poses() const { return poses_; }
+  const MjcfOptions& mjcfOptions() const { return options_.mjcf; }
+  const std::string& mjcf() const { return mjcf_; }
+  // What MuJoCo warned about while compiling the model.
+  const std::vector<std::string>& compileWarnings() const { return warnings_; }
+
+  // Resets the simulation to a named keyframe (from models/poses.yaml).
+  void resetToPose(const std::string& pose_name);
+
+  // qpos / qvel addresses of the link-side hinges of one arm, s0 ... w2.
+  std::array<int, kArmJoints> armQposAddresses(const std::string& side) const;
+  std::array<int, kArmJoints> armDofAddresses(const std::string& side) const;
+  // The same for the motor-side hinges (series elastic model only).
+  std::array<int, kArmJoints> motorQposAddresses(const std::string& side) const;
+  std::array<int, kArmJoints> motorDofAddresses(const std::string& side) const;
+  // Actuator ids of one arm, s0 ... w2.
+  std::array<int, kArmJoints> actuatorIds(const std::string& side) const;
+
+  // Link-side joint positions of one arm.
+  JointVector armPositions(const std::string& side) const;
+
+  // The paper as an image in sheet coordinates: row 0 along the sheet's top
+  // edge (most negative y), column 0 along its left edge, texture_px_per_mm
+  // pixels per millimetre, BGR. Call paperChanged() after drawing into it.
+  cv::Mat& paper() { return paper_; }
+  void paperChanged();
+  // Pixel of the paper image that contains a sheet point (metres).
+  cv::Point2d paperPixel(const Eigen::Vector2d& sheet_point) const;
+
+  // Renders the left hand camera with the configured intrinsics (BGR).
+  cv::Mat renderLeftHandCamera();
+  // Renders the overview camera at the given size (BGR).
+  cv::Mat renderOverview(int width, int height);
+
+ private:
+  OffscreenRenderer& renderer();
+  void paintPaper();
+
+  TwinSceneOptions options_;
+  RobotModel robot_;
+  JointPoses poses_;
+  std::string mjcf_;
+  std::vector<std::string> warnings_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  cv::Mat paper_;
+  bool paper_dirty_ = true;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+};
+
+}  // namespace baxter

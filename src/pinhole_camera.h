@@ -1,0 +1,30 @@
+// The pinhole model of a camera, in OpenCV's convention: x right, y down,
+// z forward out of the lens; pixel (0, 0) is the centre of the top-left pixel.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace baxter {
+
+// Image size (px) and intrinsics (px). The defaults are the factory
+// camera_info of Baxter's left hand camera in its 640x400 window.
+struct CameraIntrinsics {
+  int width = 640;
+  int height = 400;
+  double fx = 403.150;
+  double fy = 403.941;
+  double cx = 331.310;
+  double cy = 205.821;
+
+  // Pixel coordinates of a point given in the camera frame (z > 0).
+  Eigen::Vector2d project(const Eigen::Vector3d& point_in_camera) const {
+    return {fx * point_in_camera.x() / point_in_camera.z() + cx,
+            fy * point_in_camera.y() / point_in_camera.z() + cy};
+  }
+  // Whether a pixel position lies inside the image.
+  bool contains(const Eigen::Vector2d& pixel) const {
+    return pixel.x() >= -0.5 && pixel.y() >= -0.5 && pixel.x() <= width - 0.5 && pixel.y() <= height - 0.5;
+  }
+};
+
+}  // namespace baxter

@@ -1,0 +1,18 @@
+# Fails when any file under src/ includes a MuJoCo, OSMesa/OpenGL or ROS
+# header: the core must build without either backend.
+file(GLOB_RECURSE sources "${SOURCE_DIR}/*")
+set(offenders "")
+foreach(file IN LISTS sources)
+  file(STRINGS "${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "[<\"](mujoco|GL/|osmesa|ros/|roscpp|rosbag|std_msgs|sensor_msgs|geometry_msgs|baxter_core_msgs)")
+      list(APPEND offenders "${file}: ${line}")
+    endif()
+  endforeach()
+endforeach()
+if(offenders)
+  string(REPLACE ";" "\n" report "${offenders}")
+  message(FATAL_ERROR "src/ must not include backend headers:\n${report}")
+endif()
+list(LENGTH sources count)
+message(STATUS "src/: ${count} files, no MuJoCo, OSMesa or ROS includes")

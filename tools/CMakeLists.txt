@@ -1,0 +1,32 @@
+# The programs people run. They land in build/bin/.
+find_package(CLI11 QUIET)
+if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
+  message(FATAL_ERROR "CLI11 (Debian package libcli11-dev) is needed for the command-line programs")
+endif()
+
+if(BAXTER_WITH_MUJOCO)
+  add_executable(baxter-mjcf baxter_mjcf.cc)
+  target_link_libraries(baxter-mjcf PRIVATE baxter_sim)
+
+  add_executable(baxter-pose-finder baxter_pose_finder.cc)
+  target_link_libraries(baxter-pose-finder PRIVATE baxter_core)
+
+  add_executable(baxter-draw baxter_draw.cc)
+  target_link_libraries(baxter-draw PRIVATE baxter_sim)
+
+  add_executable(baxter-bench baxter_bench.cc)
+  target_link_libraries(baxter-bench PRIVATE baxter_sim nlohmann_json::nlohmann_json)
+
+  # The generated models, for MuJoCo's viewer and for inspection; rebuilt
+  # whenever the URDF, the poses or the generator change.
+  set(_models_out ${CMAKE_BINARY_DIR}/models)
+  add_custom_command(
+    OUTPUT ${_models_out}/baxter_scene.xml ${_models_out}/baxter_rigid.xml
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_models_out}
+    COMMAND baxter-mjcf --out ${_models_out}/baxter_scene.xml
+    COMMAND baxter-mjcf --rigid --robot-only --out ${_models_out}/baxter_rigid.xml
+    DEPENDS baxter-mjcf ${BAXTER_MODELS_DIR}/baxter.urdf ${BAXTER_MODELS_DIR}/poses.yaml
+    COMMENT "Generating the MuJoCo models from models/baxter.urdf"
+    VERBATIM)
+  add_custom_target(baxter_models ALL DEPENDS ${_models_out}/baxter_scene.xml ${_models_out}/baxter_rigid.xml)
+endif()
