@@ -30,11 +30,13 @@ std::string quat(const Eigen::Quaterniond& q) {
   return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
 }
 
-std::string posQuat(const urdf::Pose& pose) {
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   double x = 0, y = 0, z = 0, w = 1;
   pose.rotation.getQuaternion(x, y, z, w);
-  return "pos=\"" + vec(pose.position.x, pose.position.y, pose.position.z) + "\" quat=\"" +
-         quat(Eigen::Quaterniond(w, x, y, z).normalized()) + "\"";
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
 }
 
 std::string posQuat(const Eigen::Isometry3d& pose) {
@@ -96,7 +98,7 @@ class Writer {
       out << "    <camera name=\"" << kOverviewCameraName
           << "\" pos=\"2.3 -1.6 1.2\" xyaxes=\"0.57 0.82 0 -0.33 0.23 0.91\" fovy=\"45\"/>\n";
     }
-    writeLink(out, urdf_->getRoot(), nullptr, 2);
+    writeBody(out, urdf_->getRoot(), nullptr, Eigen::Isometry3d::Identity(), 2);
     if (options_.include_scene) writeScene(out);
     out << "  </worldbody>\n";
     writeTendonsAndActuators(out);
@@ -128,7 +130,7 @@ class Writer {
     out << "  </asset>\n";
   }
 
-  void writeGeometry(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+  void writeGeometry(std::ostringstream& out, const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& frame,
                      const std::string& indent) {
     int index = 0;
     for (const auto& visual : link->visual_array) {
@@ -155,41 +157,35 @@ class Writer {
                                    "' has a mesh; the project's model uses primitives only");
       }
       out << indent << "<geom name=\"" << link->name << "_visual_" << index++ << "\" " << shape << " "
-          << posQuat(visual->origin);
+          << posQuat(frame * toIsometry(visual->origin));
       if (!visual->material_name.empty()) out << " material=\"" << visual->material_name << "\"";
       out << "/>\n";
     }
   }
 
-  void writeInertial(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
-                     const std::string& indent) {
-    if (!link->inertial) return;
-    // MuJoCo takes a full tensor only in body axes: rotate it there.
-    const LinkInertial& in = *robot_.link(link->name).inertial;
+  void writeInertial(std::ostringstream& out, const std::string& link, const std::string& indent) {
+    // MuJoCo takes a full tensor only in body axes, which is how the core
+    // keeps it; everything fixed to the link is merged in.
+    const LinkInertial in = robot_.rigidBodyInertial(link);
+    if (in.mass <= 0.0) return;
     const Eigen::Matrix3d& i = in.inertia;
     out << indent << "<inertial pos=\"" << vec(in.center_of_mass) << "\" mass=\"" << num(in.mass)
         << "\" fullinertia=\"" << num(i(0, 0)) << " " << num(i(1, 1)) << " " << num(i(2, 2)) << " "
         << num(i(0, 1)) << " " << num(i(0, 2)) << " " << num(i(1, 2)) << "\"/>\n";
   }
 
-  void writeLink(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
-                 const urdf::JointConstSharedPtr& parent_joint, int depth) {
+  // One MuJoCo body per movable URDF joint (and the root): links fixed to it
+  // become its sites, geoms and cameras, which keeps the model small.
+  void writeBody(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                 const urdf::JointConstSharedPtr& parent_joint, const Eigen::Isometry3d& origin, int depth) {
     const std::string indent(2 * depth, ' ');
     const std::string inner(2 * depth + 2, ' ');
-    const bool moving = parent_joint && (parent_joint->type == urdf::Joint::REVOLUTE ||
-                                         parent_joint->type == urdf::Joint::CONTINUOUS);
-    if (parent_joint && parent_joint->type != urdf::Joint::FIXED && !moving) {
-      throw std::runtime_error(urdf_path_ + ": joint '" + parent_joint->name +
-                               "' is neither fixed nor revolute; the generator supports only those");
-    }
-    const bool elastic = moving && options_.series_elastic && isArmJoint(parent_joint->name);
-    const std::string origin =
-        parent_joint ? posQuat(parent_joint->parent_to_joint_origin_transform) : "pos=\"0 0 0\"";
-    if (elastic) writeRotor(out, parent_joint, origin, indent, inner);
+    const bool elastic = parent_joint && options_.series_elastic && isArmJoint(parent_joint->name);
+    if (elastic) writeRotor(out, parent_joint, posQuat(origin), indent, inner);
 
-    out << indent << "<body name=\"" << link->name << "\" " << origin << ">\n";
-    writeInertial(out, link, inner);
-    if (moving) {
+    out << indent << "<body name=\"" << link->name << "\" " << posQuat(origin) << ">\n";
+    writeInertial(out, link->name, inner);
+    if (parent_joint) {
       const JointDescription& j = robot_.joint(parent_joint->name);
       out << inner << "<joint name=\"" << j.name << "\" type=\"hinge\" axis=\"" << vec(j.axis) << "\"";
       if (parent_joint->type == urdf::Joint::REVOLUTE) {
@@ -199,25 +195,45 @@ class Writer {
       joint_order_.push_back(j.name);
       if (!elastic && isArmJoint(j.name)) actuated_.push_back({j.name, j.name});
     }
+    writeAttachments(out, link, Eigen::Isometry3d::Identity(), depth + 1);
+    out << indent << "</body>\n";
+  }
+
+  void writeAttachments(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                        const Eigen::Isometry3d& frame, int depth) {
+    const std::string indent(2 * depth, ' ');
     // Every frame gets a site so that its pose and Jacobian can be read.
-    out << inner << "<site name=\"" << link->name << "\" size=\"0.005\" group=\"5\"/>\n";
-    writeGeometry(out, link, inner);
+    out << indent << "<site name=\"" << link->name << "\" " << posQuat(frame) << " size=\"0.005\" group=\"5\"/>\n";
+    writeGeometry(out, link, frame, indent);
     if (link->name == "left_hand_camera" && options_.include_scene) {
       // MuJoCo cameras look down their -z axis with y up: turn the optical
       // frame (z forward, y down) half a turn about x.
       const CameraIntrinsics& c = options_.scene.left_hand_camera;
       const double fovy = 2.0 * std::atan(0.5 * c.height / c.fy) * 180.0 / M_PI;
-      out << inner << "<camera name=\"" << kLeftHandCameraName << "\" pos=\"0 0 0\" quat=\"0 1 0 0\" fovy=\""
+      const Eigen::Isometry3d camera = frame * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+      out << indent << "<camera name=\"" << kLeftHandCameraName << "\" " << posQuat(camera) << " fovy=\""
           << num(fovy) << "\"/>\n";
     }
     if (link->name.size() > 8 && link->name.compare(link->name.size() - 8, 8, "_pen_tip") == 0) {
       // The felt tip's contact: a sphere whose lowest point is the pen tip.
-      out << inner << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
-          << "pos=\"0 0 -0.0025\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"0.3 0.005 0.0001\" "
+      const Eigen::Isometry3d contact = frame * Eigen::Translation3d(0, 0, -0.0025);
+      out << indent << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
+          << posQuat(contact)
+          << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"0.3 0.005 0.0001\" "
           << "solref=\"0.004 1\" solimp=\"0.9 0.95 0.001\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
     }
-    for (const auto& child : link->child_links) writeLink(out, child, child->parent_joint, depth + 1);
-    out << indent << "</body>\n";
+    for (const auto& child : link->child_links) {
+      const urdf::JointConstSharedPtr& joint = child->parent_joint;
+      const Eigen::Isometry3d child_frame = frame * toIsometry(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        writeAttachments(out, child, child_frame, depth);
+      } else if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
+        writeBody(out, child, joint, child_frame, depth);
+      } else {
+        throw std::runtime_error(urdf_path_ + ": joint '" + joint->name +
+                                 "' is neither fixed nor revolute; the generator supports only those");
+      }
+    }
   }
 
   void writeRotor(std::ostringstream& out, const urdf::JointConstSharedPtr& joint, const std::string& origin,
@@ -227,7 +243,9 @@ class Writer {
     const JointDescription& j = robot_.joint(joint->name);
     const std::string motor = joint->name + kMotorJointSuffix;
     out << indent << "<body name=\"" << joint->name << "_rotor\" " << origin << ">\n";
-    out << inner << "<inertial pos=\"0 0 0\" mass=\"0.0001\" diaginertia=\"1e-08 1e-08 1e-08\"/>\n";
+    // The rotor's mass is already in the parent link's inertial: the body is
+    // a carrier for the motor hinge, whose inertia is the armature.
+    out << inner << "<inertial pos=\"0 0 0\" mass=\"1e-09\" diaginertia=\"1e-12 1e-12 1e-12\"/>\n";
     out << inner << "<joint name=\"" << motor << "\" type=\"hinge\" axis=\"" << vec(j.axis)
         << "\" armature=\"" << num(sea.motor_armature[index]) << "\" damping=\""
         << num(sea.motor_damping[index]) << "\"/>\n";
@@ -280,7 +298,8 @@ class Writer {
     }
     out << "  <actuator>\n";
     for (const auto& [name, joint] : actuated_) {
-      const double effort = robot_.joint(name).effort_limit;
+      const double effort = options_.series_elastic ? options_.actuators.motor_torque_limit[armJointIndex(name)]
+                                                    : robot_.joint(name).effort_limit;
       out << "    <motor name=\"" << name << "\" joint=\"" << joint << "\" gear=\"1\" ctrllimited=\"true\" "
           << "ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"/>\n";
     }

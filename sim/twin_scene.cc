@@ -102,8 +102,9 @@ void TwinScene::paperChanged() { paper_dirty_ = true; }
 OffscreenRenderer& TwinScene::renderer() {
   if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get());
   if (paper_dirty_ && !paper_.empty()) {
-    // MuJoCo's 2D texture on a box face: texture row 0 lies along the face's
-    // -y edge... the mapping is fixed by the render test (tests/render).
+    // MuJoCo lays a 2D texture on a box face in OpenGL's way, texture row 0
+    // along the face's +y edge: the rows go in reversed. The render test
+    // (camera_render.PaperTexturePixelsLandOnTheirSheetPoints) holds this.
     const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
     cv::Mat rgb;
     cv::cvtColor(paper_, rgb, cv::COLOR_BGR2RGB);

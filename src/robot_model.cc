@@ -164,21 +164,17 @@ Eigen::Isometry3d RobotModel::linkPose(const std::string& link_name,
   return pose;
 }
 
-LinkInertial RobotModel::rigidSubtreeInertial(const std::string& link_name,
-                                              const std::vector<std::string>& cut_joints) const {
-  // Joints below this link that are not cut are taken at zero: in this model
-  // they are all fixed (the gripper fingers are closed on the pen).
+LinkInertial RobotModel::rigidBodyInertial(const std::string& link_name) const {
   LinkInertial total;
-  std::function<void(const std::string&, const Eigen::Isometry3d&)> visit =
-      [&](const std::string& name, const Eigen::Isometry3d& frame) {
-        const LinkDescription& l = link(name);
-        if (l.inertial) total = combine(total, transformed(*l.inertial, frame));
-        for (const std::string& child_joint : l.child_joints) {
-          if (std::find(cut_joints.begin(), cut_joints.end(), child_joint) != cut_joints.end()) continue;
-          const JointDescription& j = joint(child_joint);
-          visit(j.child_link, frame * j.parent_to_joint);
-        }
-      };
+  std::function<void(const std::string&, const Eigen::Isometry3d&)> visit = [&](const std::string& name,
+                                                                               const Eigen::Isometry3d& frame) {
+    const LinkDescription& l = link(name);
+    if (l.inertial) total = combine(total, transformed(*l.inertial, frame));
+    for (const std::string& child_joint : l.child_joints) {
+      const JointDescription& j = joint(child_joint);
+      if (j.type == JointType::kFixed) visit(j.child_link, frame * j.parent_to_joint);
+    }
+  };
   visit(link_name, Eigen::Isometry3d::Identity());
   return total;
 }
@@ -229,8 +225,8 @@ ArmChain RobotModel::armChain(const std::string& base_link, const std::string& t
     c.velocity_limit = j.velocity_limit;
     c.effort_limit = j.effort_limit;
     c.damping = j.damping;
-    // The body moved by this joint ends where the next chain joint begins.
-    const LinkInertial body = rigidSubtreeInertial(j.child_link, moving);
+    // The body moved by this joint ends at the next movable joint.
+    const LinkInertial body = rigidBodyInertial(j.child_link);
     c.mass = body.mass;
     c.center_of_mass = body.center_of_mass;
     c.inertia_about_com = body.inertia;

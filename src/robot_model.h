@@ -74,13 +74,14 @@ class RobotModel {
   // links rigidly attached to it.
   ArmChain armChain(const std::string& base_link, const std::string& tip_link) const;
 
+  // Mass properties of a link and everything fixed to it (through fixed
+  // joints, down to the next movable joint), in the link's frame.
+  LinkInertial rigidBodyInertial(const std::string& link_name) const;
+
   // Where the model came from, for error messages.
   const std::string& source() const { return source_; }
 
  private:
-  LinkInertial rigidSubtreeInertial(const std::string& link_name,
-                                    const std::vector<std::string>& cut_joints) const;
-
   std::string source_;
   std::string root_link_;
   std::map<std::string, LinkDescription> links_;

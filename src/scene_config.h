@@ -61,6 +61,11 @@ struct SeriesElasticConfig {
   std::array<double, 7> motor_armature{0.15, 0.15, 0.10, 0.10, 0.02, 0.02, 0.02};
   // N·m·s/rad, viscous friction of the gear train on the motor side.
   std::array<double, 7> motor_damping{2.0, 2.0, 1.5, 1.5, 0.3, 0.3, 0.3};
+  // N·m, what each motor can deliver. Above the URDF's effort limits (which
+  // Baxter enforces on user commands) for s1: the real shoulder carries part
+  // of the arm's weight on a support spring, which baxter_simulator also
+  // stands for with a 100 N·m s1 limit (BAXTER.md §3.1).
+  std::array<double, 7> motor_torque_limit{50, 100, 50, 50, 15, 15, 15};
   // N·m·s/rad, internal damping of the spring itself.
   std::array<double, 7> spring_damping{1.0, 1.0, 1.0, 1.0, 0.2, 0.2, 0.2};
 };

@@ -1,6 +1,8 @@
 // baxter-bench: measures the twin's speed and prints the figures.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,7 +18,7 @@ double secondsSince(Clock::time_point start) {
 
 // Real-time factor of stepping the full series elastic model, the arms held
 // by constant motor torques equal to their gravity torques at the start.
-double measureStepRealTimeFactor(baxter::TwinScene& scene, double simulated_seconds) {
+double measureStepRealTimeFactorOnce(baxter::TwinScene& scene, double simulated_seconds) {
   mjModel* m = scene.model();
   mjData* d = scene.data();
   scene.resetToPose("drawing_ready");
@@ -30,6 +32,14 @@ double measureStepRealTimeFactor(baxter::TwinScene& scene, double simulated_seco
   const auto start = Clock::now();
   for (int i = 0; i < steps; ++i) mj_step(m, d);
   return steps * m->opt.timestep / secondsSince(start);
+}
+
+// The median of several runs: a shared machine's noise is mostly one-sided.
+double measureStepRealTimeFactor(baxter::TwinScene& scene, double simulated_seconds) {
+  std::vector<double> runs;
+  for (int i = 0; i < 5; ++i) runs.push_back(measureStepRealTimeFactorOnce(scene, simulated_seconds / 5));
+  std::sort(runs.begin(), runs.end());
+  return runs[runs.size() / 2];
 }
 
 double measureRenderMilliseconds(baxter::TwinScene& scene, int frames) {
