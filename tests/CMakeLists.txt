@@ -7,6 +7,11 @@ include(GoogleTest)
 
 add_test(NAME src_isolation.no_backend_headers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
+# The check itself must catch an offending include.
+add_test(NAME src_isolation.catches_a_mujoco_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/backend_include
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
+set_tests_properties(src_isolation.catches_a_mujoco_include PROPERTIES WILL_FAIL TRUE)
 
 function(baxter_test name prefix)
   add_executable(${name} ${ARGN})
