@@ -4,6 +4,7 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(baxter_sim
   mjcf_writer.cc
   mujoco_model.cc
+  mujoco_twin.cc
   offscreen_renderer.cc
   twin_scene.cc
 )

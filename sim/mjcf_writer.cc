@@ -77,7 +77,7 @@ class Writer {
     out << "<mujoco model=\"baxter_draw\">\n";
     out << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n";
     out << "  <option timestep=\"" << num(options_.timestep)
-        << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" cone=\"pyramidal\"/>\n";
+        << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" cone=\"pyramidal\" solver=\"PGS\"/>\n";
     const CameraIntrinsics& camera = options_.scene.left_hand_camera;
     const int offwidth = std::max(1280, camera.width);
     const int offheight = std::max(800, camera.height);
@@ -210,17 +210,23 @@ class Writer {
       // frame (z forward, y down) half a turn about x.
       const CameraIntrinsics& c = options_.scene.left_hand_camera;
       const double fovy = 2.0 * std::atan(0.5 * c.height / c.fy) * 180.0 / M_PI;
-      const Eigen::Isometry3d camera = frame * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+      const Eigen::Isometry3d camera =
+          frame * options_.camera_mount_error * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
       out << indent << "<camera name=\"" << kLeftHandCameraName << "\" " << posQuat(camera) << " fovy=\""
           << num(fovy) << "\"/>\n";
     }
     if (link->name.size() > 8 && link->name.compare(link->name.size() - 8, 8, "_pen_tip") == 0) {
       // The felt tip's contact: a sphere whose lowest point is the pen tip.
+      // Soft like felt: a 30 ms critically damped time constant and an
+      // impedance rising from 0.3 to 0.95 over 3 mm of indentation, which
+      // gives about 0.1 mm of indentation per 10 N and no rebound when the
+      // tip lands at 25 mm/s (a stiffer contact bounced).
       const Eigen::Isometry3d contact = frame * Eigen::Translation3d(0, 0, -0.0025);
       out << indent << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
           << posQuat(contact)
-          << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"0.3 0.005 0.0001\" "
-          << "solref=\"0.004 1\" solimp=\"0.9 0.95 0.001\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
+          << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"" << num(options_.pen_friction)
+          << " 0.005 0.0001\" "
+          << "solref=\"0.03 1\" solimp=\"0.3 0.95 0.003\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
     }
     for (const auto& child : link->child_links) {
       const urdf::JointConstSharedPtr& joint = child->parent_joint;
@@ -248,7 +254,7 @@ class Writer {
     out << inner << "<inertial pos=\"0 0 0\" mass=\"1e-09\" diaginertia=\"1e-12 1e-12 1e-12\"/>\n";
     out << inner << "<joint name=\"" << motor << "\" type=\"hinge\" axis=\"" << vec(j.axis)
         << "\" armature=\"" << num(sea.motor_armature[index]) << "\" damping=\""
-        << num(sea.motor_damping[index]) << "\"/>\n";
+        << num(sea.motor_damping[index]) << "\" frictionloss=\"" << num(sea.motor_friction[index]) << "\"/>\n";
     out << indent << "</body>\n";
     joint_order_.push_back(motor);
     springs_.push_back(joint->name);
@@ -265,20 +271,22 @@ class Writer {
         << vec(table.center_x, table.center_y, table.top_height - table_thickness / 2) << "\">\n";
     out << "      <geom name=\"table_top\" type=\"box\" size=\""
         << vec(table.length_x / 2, table.width_y / 2, table_thickness / 2)
-        << "\" material=\"table\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n";
+        << "\" material=\"table\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0 0 0\"/>\n";
     out << "    </body>\n";
-    // The sheet body is the sheet frame o (z into the paper).
+    // The sheet body is the sheet frame o (z into the paper). MuJoCo takes
+    // the larger friction of two geoms: the scene has none, the pen's rules.
     out << "    <body name=\"sheet\" " << posQuat(sheet.robotMsheet()) << ">\n";
     out << "      <site name=\"sheet\" size=\"0.005\" group=\"5\"/>\n";
-    out << "      <geom name=\"paper\" type=\"box\" size=\""
-        << vec(sheet.width / 2, sheet.height / 2, sheet.paper_thickness / 2) << "\" pos=\""
-        << vec(0, 0, sheet.paper_thickness / 2)
-        << "\" material=\"paper\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0.3 0.005 "
-           "0.0001\"/>\n";
+    // The paper geom is the paper and the board under it in one solid box,
+    // so that the felt tip meets a single thick surface and cannot sink
+    // through a 0.2 mm sheet into the board below.
+    const double solid = sheet.paper_thickness + sheet.board_thickness;
+    out << "      <geom name=\"paper\" type=\"box\" size=\"" << vec(sheet.width / 2, sheet.height / 2, solid / 2)
+        << "\" pos=\"" << vec(0, 0, solid / 2)
+        << "\" material=\"paper\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0 0 0\"/>\n";
     out << "      <geom name=\"board\" type=\"box\" size=\""
         << vec(sheet.width / 2 + 0.02, sheet.height / 2 + 0.02, sheet.board_thickness / 2) << "\" pos=\""
-        << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2)
-        << "\" material=\"board\" contype=\"1\" conaffinity=\"1\" group=\"0\"/>\n";
+        << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2) << "\" material=\"board\" group=\"0\"/>\n";
     out << "    </body>\n";
   }
 

@@ -18,8 +18,13 @@ struct MjcfOptions {
   // Table, drawing board, sheet, lights and cameras.
   bool include_scene = true;
   double timestep = 0.001;  // s
+  // The scene as it truly is; its camera intrinsics set the camera's fovy.
   SceneConfig scene;
   SeriesElasticConfig actuators;
+  // Where the real hand camera sits in its nominal frame (mounting error).
+  Eigen::Isometry3d camera_mount_error = Eigen::Isometry3d::Identity();
+  // Sliding friction of the felt tip on the paper.
+  double pen_friction = 0.3;
 };
 
 // MJCF text for MuJoCo 2.2 from a URDF file, with the named poses written as

@@ -6,6 +6,7 @@ add_library(baxter_core
   joint_poses.cc
   model_files.cc
   pose_solver.cc
+  robot_backend.cc
   robot_model.cc
   scene_config.cc
   text_file.cc

@@ -28,6 +28,15 @@ ArmChain ArmChain::withTip(const std::string& tip_name, const Eigen::Isometry3d&
   return copy;
 }
 
+ArmChain ArmChain::withMassScale(const std::array<double, kArmJoints>& scale) const {
+  ArmChain copy = *this;
+  for (int i = 0; i < kArmJoints; ++i) {
+    copy.joints_[i].mass *= scale[i];
+    copy.joints_[i].inertia_about_com *= scale[i];
+  }
+  return copy;
+}
+
 JointVector ArmChain::lowerLimits() const {
   JointVector v;
   for (int i = 0; i < kArmJoints; ++i) v[i] = joints_[i].lower_limit;

@@ -50,6 +50,10 @@ class ArmChain {
   // The same chain ending at another frame rigidly attached to the last body.
   ArmChain withTip(const std::string& tip_name, const Eigen::Isometry3d& last_joint_to_tip) const;
 
+  // The same chain with each moving body's mass and inertia scaled (a
+  // deliberately wrong model, like a robot's own).
+  ArmChain withMassScale(const std::array<double, kArmJoints>& scale) const;
+
   JointVector lowerLimits() const;
   JointVector upperLimits() const;
   JointVector velocityLimits() const;

@@ -61,6 +61,9 @@ struct SeriesElasticConfig {
   std::array<double, 7> motor_armature{0.15, 0.15, 0.10, 0.10, 0.02, 0.02, 0.02};
   // N·m·s/rad, viscous friction of the gear train on the motor side.
   std::array<double, 7> motor_damping{2.0, 2.0, 1.5, 1.5, 0.3, 0.3, 0.3};
+  // N·m, dry friction of each gear train (static and sliding), after the
+  // figures fitted to Rethink data in Klampt (BAXTER.md §3.4), rounded.
+  std::array<double, 7> motor_friction{1.0, 2.0, 2.0, 1.0, 1.5, 1.2, 0.1};
   // N·m, what each motor can deliver. Above the URDF's effort limits (which
   // Baxter enforces on user commands) for s1: the real shoulder carries part
   // of the arm's weight on a support spring, which baxter_simulator also

@@ -1,0 +1,394 @@
+#include "mujoco_twin.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "model_files.h"
+
+namespace baxter {
+
+namespace {
+
+// Ink colour on the paper: a dark blue-black felt tip (BGR).
+const cv::Scalar kInkColour(60, 25, 20);
+
+double clampValue(double value, double low, double high) { return std::min(std::max(value, low), high); }
+
+Eigen::Isometry3d mountError(const Perturbations& p) {
+  const Eigen::Vector3d r = p.camera_rotation_deg * M_PI / 180.0;
+  Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+  error.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+  error.translation() = p.camera_offset_mm / 1000.0;
+  return error;
+}
+
+void checkConfig(const TwinConfig& c) {
+  auto require = [](bool ok, const std::string& field, double value, const std::string& rule) {
+    if (!ok) throw std::runtime_error("twin configuration: " + field + " = " + std::to_string(value) + ": " + rule);
+  };
+  require(c.physics_timestep > 0 && c.physics_timestep <= 0.001, "physics_timestep", c.physics_timestep,
+          "must be in (0, 0.001] s");
+  const double ratio = c.control_period / c.physics_timestep;
+  require(c.control_period > 0 && std::abs(ratio - std::round(ratio)) < 1e-9, "control_period", c.control_period,
+          "must be a whole number of physics steps");
+  require(c.command_timeout > 0, "command_timeout", c.command_timeout, "must be positive");
+  require(c.position_speed_ratio >= 0 && c.position_speed_ratio <= 1, "position_speed_ratio",
+          c.position_speed_ratio, "must be in [0, 1]");
+  require(c.perturbations.spring_stiffness_scale > 0, "perturbations.spring_stiffness_scale",
+          c.perturbations.spring_stiffness_scale, "must be positive");
+  require(c.perturbations.gravity_model_mass_error >= 0 && c.perturbations.gravity_model_mass_error < 1,
+          "perturbations.gravity_model_mass_error", c.perturbations.gravity_model_mass_error, "must be in [0, 1)");
+  require(c.ink.force_threshold > 0, "ink.force_threshold", c.ink.force_threshold, "must be positive");
+  require(c.ink.full_force > c.ink.force_threshold, "ink.full_force", c.ink.full_force,
+          "must exceed ink.force_threshold");
+}
+
+}  // namespace
+
+// One arm's controller state and its addresses in the MuJoCo model.
+struct MujocoTwin::Arm {
+  ArmSide side;
+  ArmChain nominal;   // the URDF's model
+  ArmChain internal;  // the robot's own model, masses a little wrong
+  std::array<double, kArmJoints> mass_scale;
+  std::array<int, kArmJoints> link_qpos, link_dof, motor_qpos, motor_dof, actuator;
+  JointVector stiffness;     // nominal spring stiffness, what the robot believes
+  JointVector motor_limit;   // N·m
+  JointVector lower, upper, velocity_limit, effort_limit;
+  CommandMode mode = CommandMode::kPosition;
+  JointVector command = JointVector::Zero();
+  JointVector reference = JointVector::Zero();  // after the speed ratio
+  JointVector integral = JointVector::Zero();
+  JointVector gravity = JointVector::Zero();     // of the internal model, last tick
+  double last_command_time = 0.0;
+  double speed_ratio = 0.3;
+  bool commanded = false;
+
+  JointVector linkPositions(const mjData* d) const {
+    JointVector q;
+    for (int i = 0; i < kArmJoints; ++i) q[i] = d->qpos[link_qpos[i]];
+    return q;
+  }
+  JointVector linkVelocities(const mjData* d) const {
+    JointVector v;
+    for (int i = 0; i < kArmJoints; ++i) v[i] = d->qvel[link_dof[i]];
+    return v;
+  }
+  JointVector springDeflection(const mjData* d) const {
+    JointVector x;
+    for (int i = 0; i < kArmJoints; ++i) x[i] = d->qpos[motor_qpos[i]] - d->qpos[link_qpos[i]];
+    return x;
+  }
+  void holdCurrentPosition(const mjData* d) {
+    mode = CommandMode::kPosition;
+    command = linkPositions(d);
+    reference = command;
+  }
+};
+
+MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, const std::string& poses_path)
+    : config_(config), sensor_rng_(config.seed), camera_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {
+  checkConfig(config_);
+  TwinSceneOptions options;
+  options.urdf_path = urdf_path;
+  options.poses_path = poses_path;
+  options.mjcf.series_elastic = true;
+  options.mjcf.include_scene = true;
+  options.mjcf.timestep = config_.physics_timestep;
+  options.mjcf.scene = config_.scene;
+  // The camera as it truly is: the rendering follows the true intrinsics,
+  // the robot reports the nominal ones.
+  const Perturbations& p = config_.perturbations;
+  CameraIntrinsics& truth = options.mjcf.scene.left_hand_camera;
+  truth.fx *= p.focal_length_scale;
+  truth.fy *= p.focal_length_scale;
+  truth.cx += p.principal_point_shift_x;
+  truth.cy += p.principal_point_shift_y;
+  options.mjcf.actuators = config_.actuators;
+  for (double& k : options.mjcf.actuators.spring_stiffness) k *= p.spring_stiffness_scale;
+  options.mjcf.camera_mount_error = mountError(p);
+  options.mjcf.pen_friction = p.pen_friction;
+  scene_ = std::make_unique<TwinScene>(options);
+
+  steps_per_tick_ = static_cast<int>(std::lround(config_.control_period / config_.physics_timestep));
+  sheet_pose_ = config_.scene.sheet.robotMsheet();
+  robot_to_sheet_ = sheet_pose_.inverse();
+  const mjModel* m = scene_->model();
+  pen_geom_ = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
+  paper_geom_ = mujocoId(m, mjOBJ_GEOM, "paper");
+  ink_ = cv::Mat::zeros(scene_->paper().size(), CV_8UC1);
+
+  std::mt19937_64 model_rng(config_.seed * 7919 + 17);
+  std::uniform_real_distribution<double> mass_error(-p.gravity_model_mass_error, p.gravity_model_mass_error);
+  auto makeArm = [&](ArmSide side) {
+    auto arm = std::make_unique<Arm>();
+    arm->side = side;
+    const std::string name = sideName(side);
+    arm->nominal = scene_->robot().armChain("base", name + "_hand");
+    for (double& s : arm->mass_scale) s = 1.0 + mass_error(model_rng);
+    arm->internal = arm->nominal.withMassScale(arm->mass_scale);
+    arm->link_qpos = scene_->armQposAddresses(name);
+    arm->link_dof = scene_->armDofAddresses(name);
+    arm->motor_qpos = scene_->motorQposAddresses(name);
+    arm->motor_dof = scene_->motorDofAddresses(name);
+    arm->actuator = scene_->actuatorIds(name);
+    for (int i = 0; i < kArmJoints; ++i) {
+      arm->stiffness[i] = config_.actuators.spring_stiffness[i];
+      arm->motor_limit[i] = config_.actuators.motor_torque_limit[i];
+    }
+    arm->lower = arm->nominal.lowerLimits();
+    arm->upper = arm->nominal.upperLimits();
+    arm->velocity_limit = arm->nominal.velocityLimits();
+    arm->effort_limit = arm->nominal.effortLimits();
+    arm->speed_ratio = config_.position_speed_ratio;
+    return arm;
+  };
+  left_ = makeArm(ArmSide::kLeft);
+  right_ = makeArm(ArmSide::kRight);
+  // The robot's model of the drawing arm out to the pen tip, with the same
+  // mass errors as its gravity model.
+  true_pen_chain_ = scene_->robot().armChain("base", "right_pen_tip");
+  right_pen_chain_ = true_pen_chain_.withMassScale(right_->mass_scale);
+
+  scene_->resetToPose(config_.initial_pose);
+  mjData* d = scene_->data();
+  left_->holdCurrentPosition(d);
+  right_->holdCurrentPosition(d);
+  updateGravityModels();
+}
+
+MujocoTwin::~MujocoTwin() = default;
+
+std::string MujocoTwin::description() const {
+  return "MuJoCo " + mujocoVersion() + " twin of Baxter (seed " + std::to_string(config_.seed) + ")";
+}
+
+double MujocoTwin::time() const { return scene_->data()->time; }
+
+const ArmChain& MujocoTwin::internalModel(ArmSide arm) const {
+  return arm == ArmSide::kLeft ? left_->internal : right_->internal;
+}
+
+void MujocoTwin::setPositionSpeedRatio(ArmSide arm, double ratio) {
+  if (!std::isfinite(ratio)) return;
+  (arm == ArmSide::kLeft ? *left_ : *right_).speed_ratio = clampValue(ratio, 0.0, 1.0);
+}
+
+void MujocoTwin::write(ArmSide side, const ArmCommand& command) {
+  Arm& arm = side == ArmSide::kLeft ? *left_ : *right_;
+  if (!command.values.allFinite()) return;  // Baxter drops malformed commands
+  const mjData* d = scene_->data();
+  const bool mode_changed = command.mode != arm.mode;
+  arm.mode = command.mode;
+  switch (command.mode) {
+    case CommandMode::kPosition:
+    case CommandMode::kRawPosition:
+      arm.command = command.values.cwiseMax(arm.lower).cwiseMin(arm.upper);
+      if (mode_changed) arm.reference = arm.linkPositions(d);
+      break;
+    case CommandMode::kVelocity:
+      arm.command = command.values.cwiseMax(-arm.velocity_limit).cwiseMin(arm.velocity_limit);
+      if (mode_changed) arm.reference = arm.linkPositions(d);
+      break;
+    case CommandMode::kTorque:
+      arm.command = command.values.cwiseMax(-arm.effort_limit).cwiseMin(arm.effort_limit);
+      break;
+  }
+  if (mode_changed) arm.integral.setZero();
+  arm.last_command_time = d->time;
+  arm.commanded = true;
+}
+
+void MujocoTwin::updateGravityModels() {
+  const mjData* d = scene_->data();
+  left_->gravity = left_->internal.gravityTorques(left_->linkPositions(d));
+  right_->gravity = right_->internal.gravityTorques(right_->linkPositions(d));
+}
+
+void MujocoTwin::jointControlStep(Arm& arm) {
+  mjData* d = scene_->data();
+  const JointControllerGains& g = config_.gains;
+  const double dt = config_.physics_timestep;
+  if (arm.commanded && arm.mode != CommandMode::kPosition && d->time - arm.last_command_time > config_.command_timeout) {
+    // Baxter leaves the mode and holds where the arm is.
+    arm.holdCurrentPosition(d);
+    arm.integral.setZero();
+    arm.commanded = false;
+  } else if (arm.commanded && arm.mode == CommandMode::kPosition &&
+             d->time - arm.last_command_time > config_.command_timeout) {
+    arm.commanded = false;  // keeps holding its last position command
+  }
+  const JointVector q = arm.linkPositions(d);
+  const JointVector dq = arm.linkVelocities(d);
+  JointVector torque;
+  if (arm.mode == CommandMode::kTorque) {
+    for (int i = 0; i < kArmJoints; ++i) {
+      const double deflection_rate = d->qvel[arm.motor_dof[i]] - dq[i];
+      torque[i] = arm.command[i] + arm.gravity[i] - g.torque_mode_spring_damping[i] * deflection_rate;
+    }
+  } else {
+    JointVector feed_velocity = JointVector::Zero();
+    if (arm.mode == CommandMode::kPosition) {
+      const JointVector step_limit = arm.speed_ratio * arm.velocity_limit * dt;
+      const JointVector step = (arm.command - arm.reference).cwiseMax(-step_limit).cwiseMin(step_limit);
+      arm.reference += step;
+      feed_velocity = step / dt;
+    } else if (arm.mode == CommandMode::kRawPosition) {
+      arm.reference = arm.command;
+    } else {  // velocity
+      arm.reference = (arm.reference + arm.command * dt).cwiseMax(arm.lower).cwiseMin(arm.upper);
+      feed_velocity = arm.command;
+    }
+    for (int i = 0; i < kArmJoints; ++i) {
+      arm.integral[i] = clampValue(arm.integral[i] + g.link_integral_gain * (arm.reference[i] - q[i]) * dt,
+                                   -g.link_integral_limit, g.link_integral_limit);
+      const double motor_target = arm.reference[i] + arm.gravity[i] / arm.stiffness[i] + arm.integral[i] -
+                                  g.link_damping[i] * (dq[i] - feed_velocity[i]) / arm.stiffness[i];
+      torque[i] = g.motor_stiffness[i] * (motor_target - d->qpos[arm.motor_qpos[i]]) +
+                  g.motor_damping[i] * (feed_velocity[i] - d->qvel[arm.motor_dof[i]]) + arm.gravity[i];
+    }
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    d->ctrl[arm.actuator[i]] = clampValue(torque[i], -arm.motor_limit[i], arm.motor_limit[i]);
+  }
+}
+
+void MujocoTwin::waitForNextTick() {
+  mjModel* m = scene_->model();
+  mjData* d = scene_->data();
+  updateGravityModels();
+  for (int s = 0; s < steps_per_tick_; ++s) {
+    jointControlStep(*left_);
+    jointControlStep(*right_);
+    mj_step(m, d);
+  }
+  updateInk();
+}
+
+void MujocoTwin::read(RobotState& state) {
+  const mjData* d = scene_->data();
+  state.time = d->time;
+  state.enabled = true;
+  std::normal_distribution<double> effort_noise(0.0, config_.perturbations.effort_noise_sigma);
+  std::normal_distribution<double> position_noise(0.0, config_.perturbations.position_noise_sigma);
+  const bool noisy_effort = config_.perturbations.effort_noise_sigma > 0;
+  const bool noisy_position = config_.perturbations.position_noise_sigma > 0;
+  for (Arm* arm : {left_.get(), right_.get()}) {
+    ArmJointState& out = arm->side == ArmSide::kLeft ? state.left : state.right;
+    out.position = arm->linkPositions(d);
+    out.velocity = arm->linkVelocities(d);
+    // The sensor measures the deflection; the robot turns it into torque
+    // with the stiffness it believes.
+    out.effort = arm->stiffness.cwiseProduct(arm->springDeflection(d));
+    for (int i = 0; i < kArmJoints; ++i) {
+      if (noisy_position) out.position[i] += position_noise(sensor_rng_);
+      if (noisy_effort) out.effort[i] += effort_noise(sensor_rng_);
+    }
+  }
+  state.left_mode = left_->mode;
+  state.right_mode = right_->mode;
+
+  // endpoint_state from the robot's own model: the wrench is what the
+  // measured efforts leave over after gravity, through the Jacobian.
+  const JointVector& q = state.right.position;
+  state.endpoint.pose = right_pen_chain_.tipPose(q);
+  const ArmJacobian jacobian = right_pen_chain_.jacobian(q);
+  state.endpoint.twist = jacobian * state.right.velocity;
+  const JointVector external = right_->gravity - state.right.effort;
+  const Eigen::Matrix<double, 6, 6> jjt =
+      jacobian * jacobian.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
+  state.endpoint.wrench = jjt.ldlt().solve(jacobian * external);
+}
+
+bool MujocoTwin::grabLeftHandImage(CameraFrame& frame) {
+  mjModel* m = scene_->model();
+  mjData* d = scene_->data();
+  // After mj_step the poses in mjData lag the positions by one step.
+  mj_kinematics(m, d);
+  mj_camlight(m, d);
+  frame.image = scene_->renderLeftHandCamera();
+  frame.intrinsics = config_.scene.left_hand_camera;
+  frame.time = d->time;
+  const CameraEffects& e = config_.camera_effects;
+  if (e.exposure != 1.0) frame.image.convertTo(frame.image, -1, e.exposure, 0);
+  if (e.blur_sigma > 0) cv::GaussianBlur(frame.image, frame.image, cv::Size(0, 0), e.blur_sigma);
+  if (e.noise_sigma > 0) {
+    cv::Mat noise(frame.image.size(), CV_32FC3);
+    std::normal_distribution<float> gauss(0.0f, static_cast<float>(e.noise_sigma));
+    for (auto it = noise.begin<cv::Vec3f>(); it != noise.end<cv::Vec3f>(); ++it) {
+      *it = cv::Vec3f(gauss(camera_rng_), gauss(camera_rng_), gauss(camera_rng_));
+    }
+    cv::Mat image;
+    frame.image.convertTo(image, CV_32FC3);
+    image += noise;
+    image.convertTo(frame.image, CV_8UC3);
+  }
+  return true;
+}
+
+Eigen::Isometry3d MujocoTwin::trueSheetPose() const { return sheet_pose_; }
+
+Eigen::Vector3d MujocoTwin::truePenTip() const {
+  return true_pen_chain_.tipPose(right_->linkPositions(scene_->data())).translation();
+}
+
+Eigen::Vector3d MujocoTwin::truePenTipInSheet() const { return robot_to_sheet_ * truePenTip(); }
+
+double MujocoTwin::inkPixelsPerMetre() const { return config_.scene.sheet.texture_px_per_mm * 1000.0; }
+
+void MujocoTwin::inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double width) {
+  constexpr int kShift = 3;
+  const cv::Point2d a = scene_->paperPixel(from), b = scene_->paperPixel(to);
+  const cv::Point pa(cvRound(a.x * (1 << kShift)), cvRound(a.y * (1 << kShift)));
+  const cv::Point pb(cvRound(b.x * (1 << kShift)), cvRound(b.y * (1 << kShift)));
+  const int thickness = std::max(1, static_cast<int>(std::lround(width * inkPixelsPerMetre())));
+  cv::line(scene_->paper(), pa, pb, kInkColour, thickness, cv::LINE_8, kShift);
+  cv::line(ink_, pa, pb, cv::Scalar(255), thickness, cv::LINE_8, kShift);
+  scene_->paperChanged();
+}
+
+void MujocoTwin::updateInk() {
+  const mjModel* m = scene_->model();
+  mjData* d = scene_->data();
+  double force = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (!((c.geom1 == pen_geom_ && c.geom2 == paper_geom_) || (c.geom2 == pen_geom_ && c.geom1 == paper_geom_))) {
+      continue;
+    }
+    mjtNum wrench[6];
+    mj_contactForce(m, d, i, wrench);
+    if (wrench[0] > force) {
+      force = wrench[0];
+      point = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+    }
+  }
+  pen_force_ = force;
+  const double t = d->time;
+  if (force > 0) {
+    if (!in_contact_) contacts_.push_back({t, t, force});
+    contacts_.back().end_time = t;
+    contacts_.back().max_force = std::max(contacts_.back().max_force, force);
+  }
+  in_contact_ = force > 0;
+
+  const InkConfig& ink = config_.ink;
+  if (force < ink.force_threshold) {
+    inking_ = false;
+    return;
+  }
+  const Eigen::Vector2d here = (robot_to_sheet_ * point).head<2>();
+  const double share = clampValue((force - ink.force_threshold) / (ink.full_force - ink.force_threshold), 0.0, 1.0);
+  const double width = ink.width_at_threshold + share * (ink.width_at_full_force - ink.width_at_threshold);
+  inkSegment(inking_ ? last_ink_point_ : here, here, width);
+  last_ink_point_ = here;
+  inking_ = true;
+}
+
+}  // namespace baxter

@@ -1,0 +1,83 @@
+// The MuJoCo twin behind the backend contract: a simulated Baxter that
+// behaves like the real one (series elastic arms, Baxter's own joint
+// controllers and their modes, the command timeout, a deliberately wrong
+// gravity model, noisy effort sensing), a pen that inks the paper, and a
+// hand camera rendered on request.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robot_backend.h"
+#include "simulation_truth.h"
+#include "twin_config.h"
+#include "twin_scene.h"
+
+namespace baxter {
+
+class MujocoTwin : public RobotBackend, public SimulationTruth {
+ public:
+  // Builds the twin; throws naming the file or field on a set-up error. Empty
+  // paths mean the models/ folder's files.
+  explicit MujocoTwin(const TwinConfig& config, const std::string& urdf_path = "",
+                      const std::string& poses_path = "");
+  ~MujocoTwin() override;
+
+  // RobotBackend
+  void read(RobotState& state) override;
+  void write(ArmSide arm, const ArmCommand& command) override;
+  void setPositionSpeedRatio(ArmSide arm, double ratio) override;
+  bool grabLeftHandImage(CameraFrame& frame) override;
+  double time() const override;
+  void waitForNextTick() override;
+  double controlPeriod() const override { return config_.control_period; }
+  std::string description() const override;
+
+  // SimulationTruth
+  Eigen::Isometry3d trueSheetPose() const override;
+  double truePenForce() const override { return pen_force_; }
+  Eigen::Vector3d truePenTipInSheet() const override;
+  const cv::Mat& inkImage() const override { return ink_; }
+  double inkPixelsPerMetre() const override;
+  const std::vector<ContactInterval>& contactTimeline() const override { return contacts_; }
+
+  // Simulation only: the world itself, the configuration it was built from,
+  // the robot's own (wrong) model of an arm.
+  TwinScene& scene() { return *scene_; }
+  const TwinScene& scene() const { return *scene_; }
+  const TwinConfig& config() const { return config_; }
+  const ArmChain& internalModel(ArmSide arm) const;
+  // The true pen tip position in the robot base frame, m.
+  Eigen::Vector3d truePenTip() const;
+
+ private:
+  struct Arm;
+  void jointControlStep(Arm& arm);
+  void updateGravityModels();
+  void updateInk();
+  void inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double width);
+
+  TwinConfig config_;
+  std::unique_ptr<TwinScene> scene_;
+  std::unique_ptr<Arm> left_;
+  std::unique_ptr<Arm> right_;
+  ArmChain right_pen_chain_;  // the robot's own model, to the pen tip
+  ArmChain true_pen_chain_;   // the URDF's, for ground truth
+  std::mt19937_64 sensor_rng_;
+  std::mt19937_64 camera_rng_;
+  int steps_per_tick_ = 2;
+  Eigen::Isometry3d sheet_pose_;
+  Eigen::Isometry3d robot_to_sheet_;  // oMr
+  int pen_geom_ = -1;
+  int paper_geom_ = -1;
+  double pen_force_ = 0.0;
+  bool inking_ = false;
+  Eigen::Vector2d last_ink_point_ = Eigen::Vector2d::Zero();
+  cv::Mat ink_;
+  std::vector<ContactInterval> contacts_;
+  bool in_contact_ = false;
+};
+
+}  // namespace baxter

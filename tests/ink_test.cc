@@ -1,0 +1,203 @@
+// Ink: the felt tip leaves ink where it presses the paper and nowhere else,
+// the camera sees it, a line has its length, and a seed gives the same ink.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "twin_motion.h"
+
+namespace baxter {
+namespace {
+
+// Brings the pen down on a sheet point until the true force reaches
+// press_force; returns the pen height target (m) at which it did.
+double pressAt(MujocoTwin& twin, const Eigen::Vector2d& point, double press_force) {
+  RobotState state;
+  twin.read(state);
+  JointVector q = test::penAt(twin, point, 0.02, state.right.position);
+  test::moveRightArm(twin, q, 1.5);
+  test::holdFor(twin, 0.3);
+  double height = 0.005;
+  q = test::penAt(twin, point, height, q);
+  test::moveRightArm(twin, q, 0.5);
+  test::holdFor(twin, 0.2);
+  while (height > -0.02 && twin.truePenForce() < press_force) {
+    height -= 0.00001;  // 5 mm/s
+    q = test::penAt(twin, point, height, q);
+    test::moveRightArm(twin, q, 0.002);
+  }
+  return height;
+}
+
+// Back to the drawing-ready pose, out of the camera's way.
+void clearTheView(MujocoTwin& twin) {
+  RobotState state;
+  twin.read(state);
+  JointVector lift = test::penAt(twin, (twin.truePenTipInSheet()).head<2>(), 0.05, state.right.position);
+  test::moveRightArm(twin, lift, 0.8);
+  test::moveRightArm(twin, twin.scene().poses().get("drawing_ready").right, 2.0);
+  test::holdFor(twin, 0.5);
+}
+
+// Centroid of the ink pixels, in sheet metres.
+Eigen::Vector2d inkCentroid(const MujocoTwin& twin) {
+  const cv::Moments m = cv::moments(twin.inkImage(), true);
+  const double ppm = twin.inkPixelsPerMetre();
+  const SheetConfig& sheet = twin.config().scene.sheet;
+  return {(m.m10 / m.m00 + 0.5) / ppm - sheet.width / 2, (m.m01 / m.m00 + 0.5) / ppm - sheet.height / 2};
+}
+
+// Where a camera pixel's ray meets the sheet plane, in sheet metres.
+Eigen::Vector2d pixelOnSheet(const MujocoTwin& twin, const CameraFrame& frame, const Eigen::Vector2d& pixel) {
+  RobotState state;
+  const_cast<MujocoTwin&>(twin).read(state);
+  const ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
+  const Eigen::Isometry3d oMc = twin.trueSheetPose().inverse() * camera.tipPose(state.left.position);
+  const CameraIntrinsics& k = frame.intrinsics;
+  const Eigen::Vector3d ray = oMc.linear() * Eigen::Vector3d((pixel.x() - k.cx) / k.fx, (pixel.y() - k.cy) / k.fy, 1);
+  const Eigen::Vector3d origin = oMc.translation();
+  return (origin - ray * (origin.z() / ray.z())).head<2>();
+}
+
+// Where a sheet point appears in a camera frame.
+Eigen::Vector2d sheetPointInImage(const MujocoTwin& twin, const CameraFrame& frame, const Eigen::Vector2d& point) {
+  RobotState state;
+  const_cast<MujocoTwin&>(twin).read(state);
+  const ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
+  const Eigen::Isometry3d cMo = camera.tipPose(state.left.position).inverse() * twin.trueSheetPose();
+  return frame.intrinsics.project(cMo * Eigen::Vector3d(point.x(), point.y(), 0));
+}
+
+TEST(Ink, PressingPutsInkAtThePointInThePaperAndInTheCameraPicture) {
+  MujocoTwin twin{TwinConfig{}};
+  CameraFrame before;
+  twin.grabLeftHandImage(before);
+  const Eigen::Vector2d point(0.06, -0.04);
+  pressAt(twin, point, 4.0);
+  test::holdFor(twin, 0.2);
+  EXPECT_GT(cv::countNonZero(twin.inkImage()), 0);
+  const Eigen::Vector2d in_paper = inkCentroid(twin);
+  std::cout << "ink centroid " << (in_paper - point).norm() * 1000 << " mm from the pressed point\n";
+  EXPECT_LT((in_paper - point).norm(), 0.001);
+  ASSERT_FALSE(twin.contactTimeline().empty());
+  for (const ContactInterval& c : twin.contactTimeline()) {
+    std::cout << "contact " << c.start_time << " s to " << c.end_time << " s, up to " << c.max_force << " N\n";
+  }
+  EXPECT_GT(twin.contactTimeline().back().max_force, 4.0);
+
+  clearTheView(twin);
+  CameraFrame after;
+  twin.grabLeftHandImage(after);
+  cv::imwrite(::testing::TempDir() + "/ink_press_camera.png", after.image);
+  // Ink darkens the paper: what got darker inside the sheet's outline.
+  cv::Mat grey_before, grey_after, darker, mask;
+  cv::cvtColor(before.image, grey_before, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(after.image, grey_after, cv::COLOR_BGR2GRAY);
+  cv::subtract(grey_before, grey_after, darker);
+  cv::threshold(darker, mask, 20, 255, cv::THRESH_BINARY);
+  cv::Mat sheet_area = cv::Mat::zeros(mask.size(), CV_8UC1);
+  std::vector<cv::Point> outline;
+  const SheetConfig& sheet = twin.config().scene.sheet;
+  for (const auto& [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+    const Eigen::Vector2d p = sheetPointInImage(twin, after, {x * sheet.width / 2, y * sheet.height / 2});
+    outline.emplace_back(cvRound(p.x()), cvRound(p.y()));
+  }
+  cv::fillConvexPoly(sheet_area, outline, cv::Scalar(255));
+  mask &= sheet_area;
+  const cv::Moments m = cv::moments(mask, true);
+  ASSERT_GT(m.m00, 0) << "the camera does not see the ink";
+  const Eigen::Vector2d seen = pixelOnSheet(twin, after, {m.m10 / m.m00, m.m01 / m.m00});
+  std::cout << "ink seen by the camera " << (seen - point).norm() * 1000 << " mm from the pressed point\n";
+  EXPECT_LT((seen - point).norm(), 0.002);
+}
+
+TEST(Ink, APenInTheAirLeavesNone) {
+  MujocoTwin twin{TwinConfig{}};
+  RobotState state;
+  twin.read(state);
+  JointVector q = test::penAt(twin, {-0.1, 0.0}, 0.003, state.right.position);
+  test::moveRightArm(twin, q, 1.5);
+  for (double x = -0.1; x <= 0.1; x += 0.01) {
+    q = test::penAt(twin, {x, 0.0}, 0.003, q);
+    test::moveRightArm(twin, q, 0.1);
+  }
+  EXPECT_EQ(cv::countNonZero(twin.inkImage()), 0);
+  EXPECT_TRUE(twin.contactTimeline().empty());
+}
+
+// Draws a straight line along sheet x at a constant speed; returns the
+// twin's final state for inspection.
+void drawLine(MujocoTwin& twin, double x0, double x1, double y, double speed) {
+  const double height = pressAt(twin, {x0, y}, 2.5);
+  RobotState state;
+  twin.read(state);
+  JointVector q = state.right.position;
+  const double period = twin.controlPeriod();
+  const int ticks = static_cast<int>(std::abs(x1 - x0) / speed / period);
+  twin.setPositionSpeedRatio(ArmSide::kRight, 1.0);
+  for (int t = 1; t <= ticks; ++t) {
+    const double x = x0 + (x1 - x0) * t / ticks;
+    q = test::penAt(twin, {x, y}, height, q);
+    twin.write(ArmSide::kRight, {CommandMode::kPosition, q});
+    twin.write(ArmSide::kLeft, {CommandMode::kPosition, state.left.position});
+    twin.waitForNextTick();
+  }
+  test::holdFor(twin, 0.2);
+}
+
+TEST(Ink, AStraightLineAtConstantSpeedHasTheRightLength) {
+  MujocoTwin twin{TwinConfig{}};
+  drawLine(twin, -0.05, 0.05, 0.03, 0.05);
+  clearTheView(twin);
+  cv::imwrite(::testing::TempDir() + "/ink_line_paper.png", twin.inkImage());
+  CameraFrame frame;
+  twin.grabLeftHandImage(frame);
+  cv::imwrite(::testing::TempDir() + "/ink_line_camera.png", frame.image);
+
+  std::vector<cv::Point> pixels;
+  cv::findNonZero(twin.inkImage(), pixels);
+  ASSERT_FALSE(pixels.empty());
+  const cv::Rect box = cv::boundingRect(pixels);
+  const double ppm = twin.inkPixelsPerMetre();
+  // The stroke's width: the median ink thickness over its columns; its line:
+  // the median ink row.
+  std::vector<int> thickness, rows;
+  for (int column = box.x; column < box.x + box.width; ++column) {
+    const int count = cv::countNonZero(twin.inkImage().col(column));
+    if (count > 0) thickness.push_back(count);
+  }
+  for (const cv::Point& p : pixels) rows.push_back(p.y);
+  std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
+  std::nth_element(rows.begin(), rows.begin() + rows.size() / 2, rows.end());
+  const double length = box.width / ppm, width = thickness[thickness.size() / 2] / ppm;
+  const double line_y = (rows[rows.size() / 2] + 0.5) / ppm - twin.config().scene.sheet.height / 2;
+  std::cout << "line: " << length * 1000 << " mm long, " << width * 1000 << " mm wide, at y " << line_y * 1000
+            << " mm\n";
+  // 100 mm of travel plus the round ends of a 1-3 mm wide stroke.
+  EXPECT_NEAR(length, 0.100 + width, 0.003);
+  EXPECT_GE(width, 0.001);
+  EXPECT_LE(width, 0.0033);
+  EXPECT_NEAR(line_y, 0.03, 0.001);
+}
+
+TEST(Ink, TheSameSeedGivesTheSameInk) {
+  TwinConfig config;
+  config.perturbations.effort_noise_sigma = 0.2;
+  config.perturbations.position_noise_sigma = 1e-4;
+  config.seed = 42;
+  MujocoTwin first{config}, second{config};
+  drawLine(first, -0.02, 0.02, -0.05, 0.05);
+  drawLine(second, -0.02, 0.02, -0.05, 0.05);
+  ASSERT_GT(cv::countNonZero(first.inkImage()), 0);
+  cv::Mat difference;
+  cv::compare(first.inkImage(), second.inkImage(), difference, cv::CMP_NE);
+  EXPECT_EQ(cv::countNonZero(difference), 0);
+  EXPECT_EQ(first.time(), second.time());
+  EXPECT_EQ(first.truePenTip(), second.truePenTip());
+}
+
+}  // namespace
+}  // namespace baxter

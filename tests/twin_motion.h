@@ -1,0 +1,53 @@
+// Test helpers that move the twin's arms: joint-space moves in position
+// mode, and pen placement over the sheet from the twin's ground truth.
+#pragma once
+
+#include <functional>
+
+#include "mujoco_twin.h"
+#include "pose_solver.h"
+
+namespace baxter::test {
+
+// Joint positions that put the right pen tip at a sheet point, height_m
+// above the paper (negative: below it), the pen perpendicular to the sheet.
+inline JointVector penAt(const MujocoTwin& twin, const Eigen::Vector2d& sheet_point, double height_m,
+                         const JointVector& seed) {
+  const ArmChain chain = twin.scene().robot().armChain("base", "right_pen_tip");
+  PoseTarget target;
+  target.pose = twin.trueSheetPose() * Eigen::Translation3d(sheet_point.x(), sheet_point.y(), -height_m);
+  target.free_rotation_about_z = true;
+  const PoseSolution solution = solvePose(chain, target, seed);
+  if (!solution.converged) throw std::runtime_error("pen target out of reach in the test");
+  return solution.q;
+}
+
+// Moves the right arm in a straight joint-space line to target over
+// seconds, in position mode at full speed ratio, holding the left arm;
+// calls each_tick after every tick.
+inline void moveRightArm(MujocoTwin& twin, const JointVector& target, double seconds,
+                         const std::function<void()>& each_tick = {}) {
+  RobotState state;
+  twin.read(state);
+  const JointVector start = state.right.position;
+  const JointVector left = state.left.position;
+  twin.setPositionSpeedRatio(ArmSide::kRight, 1.0);
+  const int ticks = std::max(1, static_cast<int>(seconds / twin.controlPeriod()));
+  for (int t = 1; t <= ticks; ++t) {
+    const double s = static_cast<double>(t) / ticks;
+    twin.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
+    twin.write(ArmSide::kLeft, {CommandMode::kPosition, left});
+    twin.waitForNextTick();
+    if (each_tick) each_tick();
+  }
+}
+
+// Holds both arms where they are commanded for seconds.
+inline void holdFor(MujocoTwin& twin, double seconds) {
+  RobotState state;
+  twin.read(state);
+  const int ticks = static_cast<int>(seconds / twin.controlPeriod());
+  for (int t = 0; t < ticks; ++t) twin.waitForNextTick();
+}
+
+}  // namespace baxter::test
