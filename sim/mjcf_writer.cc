@@ -130,8 +130,8 @@ class Writer {
     out << "  </asset>\n";
   }
 
-  void writeGeometry(std::ostringstream& out, const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& frame,
-                     const std::string& indent) {
+  void writeGeometry(std::ostringstream& out, const urdf::LinkConstSharedPtr& link,
+                     const Eigen::Isometry3d& frame, const std::string& indent) {
     int index = 0;
     for (const auto& visual : link->visual_array) {
       if (!visual || !visual->geometry) continue;
@@ -203,7 +203,8 @@ class Writer {
                         const Eigen::Isometry3d& frame, int depth) {
     const std::string indent(2 * depth, ' ');
     // Every frame gets a site so that its pose and Jacobian can be read.
-    out << indent << "<site name=\"" << link->name << "\" " << posQuat(frame) << " size=\"0.005\" group=\"5\"/>\n";
+    out << indent << "<site name=\"" << link->name << "\" " << posQuat(frame)
+        << " size=\"0.005\" group=\"5\"/>\n";
     writeGeometry(out, link, frame, indent);
     if (link->name == "left_hand_camera" && options_.include_scene) {
       // MuJoCo cameras look down their -z axis with y up: turn the optical
@@ -223,9 +224,8 @@ class Writer {
       // tip lands at 25 mm/s (a stiffer contact bounced).
       const Eigen::Isometry3d contact = frame * Eigen::Translation3d(0, 0, -0.0025);
       out << indent << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
-          << posQuat(contact)
-          << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"" << num(options_.pen_friction)
-          << " 0.005 0.0001\" "
+          << posQuat(contact) << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\""
+          << num(options_.pen_friction) << " 0.005 0.0001\" "
           << "solref=\"0.03 1\" solimp=\"0.3 0.95 0.003\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
     }
     for (const auto& child : link->child_links) {
@@ -254,7 +254,8 @@ class Writer {
     out << inner << "<inertial pos=\"0 0 0\" mass=\"1e-09\" diaginertia=\"1e-12 1e-12 1e-12\"/>\n";
     out << inner << "<joint name=\"" << motor << "\" type=\"hinge\" axis=\"" << vec(j.axis)
         << "\" armature=\"" << num(sea.motor_armature[index]) << "\" damping=\""
-        << num(sea.motor_damping[index]) << "\" frictionloss=\"" << num(sea.motor_friction[index]) << "\"/>\n";
+        << num(sea.motor_damping[index]) << "\" frictionloss=\"" << num(sea.motor_friction[index])
+        << "\"/>\n";
     out << indent << "</body>\n";
     joint_order_.push_back(motor);
     springs_.push_back(joint->name);
@@ -281,12 +282,13 @@ class Writer {
     // so that the felt tip meets a single thick surface and cannot sink
     // through a 0.2 mm sheet into the board below.
     const double solid = sheet.paper_thickness + sheet.board_thickness;
-    out << "      <geom name=\"paper\" type=\"box\" size=\"" << vec(sheet.width / 2, sheet.height / 2, solid / 2)
-        << "\" pos=\"" << vec(0, 0, solid / 2)
+    out << "      <geom name=\"paper\" type=\"box\" size=\""
+        << vec(sheet.width / 2, sheet.height / 2, solid / 2) << "\" pos=\"" << vec(0, 0, solid / 2)
         << "\" material=\"paper\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0 0 0\"/>\n";
     out << "      <geom name=\"board\" type=\"box\" size=\""
         << vec(sheet.width / 2 + 0.02, sheet.height / 2 + 0.02, sheet.board_thickness / 2) << "\" pos=\""
-        << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2) << "\" material=\"board\" group=\"0\"/>\n";
+        << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2)
+        << "\" material=\"board\" group=\"0\"/>\n";
     out << "    </body>\n";
   }
 
@@ -306,8 +308,9 @@ class Writer {
     }
     out << "  <actuator>\n";
     for (const auto& [name, joint] : actuated_) {
-      const double effort = options_.series_elastic ? options_.actuators.motor_torque_limit[armJointIndex(name)]
-                                                    : robot_.joint(name).effort_limit;
+      const double effort = options_.series_elastic
+                                ? options_.actuators.motor_torque_limit[armJointIndex(name)]
+                                : robot_.joint(name).effort_limit;
       out << "    <motor name=\"" << name << "\" joint=\"" << joint << "\" gear=\"1\" ctrllimited=\"true\" "
           << "ctrlrange=\"" << num(-effort) << " " << num(effort) << "\"/>\n";
     }

@@ -29,20 +29,22 @@ Eigen::Isometry3d mountError(const Perturbations& p) {
 
 void checkConfig(const TwinConfig& c) {
   auto require = [](bool ok, const std::string& field, double value, const std::string& rule) {
-    if (!ok) throw std::runtime_error("twin configuration: " + field + " = " + std::to_string(value) + ": " + rule);
+    if (!ok)
+      throw std::runtime_error("twin configuration: " + field + " = " + std::to_string(value) + ": " + rule);
   };
   require(c.physics_timestep > 0 && c.physics_timestep <= 0.001, "physics_timestep", c.physics_timestep,
           "must be in (0, 0.001] s");
   const double ratio = c.control_period / c.physics_timestep;
-  require(c.control_period > 0 && std::abs(ratio - std::round(ratio)) < 1e-9, "control_period", c.control_period,
-          "must be a whole number of physics steps");
+  require(c.control_period > 0 && std::abs(ratio - std::round(ratio)) < 1e-9, "control_period",
+          c.control_period, "must be a whole number of physics steps");
   require(c.command_timeout > 0, "command_timeout", c.command_timeout, "must be positive");
   require(c.position_speed_ratio >= 0 && c.position_speed_ratio <= 1, "position_speed_ratio",
           c.position_speed_ratio, "must be in [0, 1]");
   require(c.perturbations.spring_stiffness_scale > 0, "perturbations.spring_stiffness_scale",
           c.perturbations.spring_stiffness_scale, "must be positive");
   require(c.perturbations.gravity_model_mass_error >= 0 && c.perturbations.gravity_model_mass_error < 1,
-          "perturbations.gravity_model_mass_error", c.perturbations.gravity_model_mass_error, "must be in [0, 1)");
+          "perturbations.gravity_model_mass_error", c.perturbations.gravity_model_mass_error,
+          "must be in [0, 1)");
   require(c.ink.force_threshold > 0, "ink.force_threshold", c.ink.force_threshold, "must be positive");
   require(c.ink.full_force > c.ink.force_threshold, "ink.full_force", c.ink.full_force,
           "must exceed ink.force_threshold");
@@ -57,14 +59,14 @@ struct MujocoTwin::Arm {
   ArmChain internal;  // the robot's own model, masses a little wrong
   std::array<double, kArmJoints> mass_scale;
   std::array<int, kArmJoints> link_qpos, link_dof, motor_qpos, motor_dof, actuator;
-  JointVector stiffness;     // nominal spring stiffness, what the robot believes
-  JointVector motor_limit;   // N·m
+  JointVector stiffness;    // nominal spring stiffness, what the robot believes
+  JointVector motor_limit;  // N·m
   JointVector lower, upper, velocity_limit, effort_limit;
   CommandMode mode = CommandMode::kPosition;
   JointVector command = JointVector::Zero();
   JointVector reference = JointVector::Zero();  // after the speed ratio
   JointVector integral = JointVector::Zero();
-  JointVector gravity = JointVector::Zero();     // of the internal model, last tick
+  JointVector gravity = JointVector::Zero();  // of the internal model, last tick
   double last_command_time = 0.0;
   double speed_ratio = 0.3;
   bool commanded = false;
@@ -214,7 +216,8 @@ void MujocoTwin::jointControlStep(Arm& arm) {
   mjData* d = scene_->data();
   const JointControllerGains& g = config_.gains;
   const double dt = config_.physics_timestep;
-  if (arm.commanded && arm.mode != CommandMode::kPosition && d->time - arm.last_command_time > config_.command_timeout) {
+  if (arm.commanded && arm.mode != CommandMode::kPosition &&
+      d->time - arm.last_command_time > config_.command_timeout) {
     // Baxter leaves the mode and holds where the arm is.
     arm.holdCurrentPosition(d);
     arm.integral.setZero();
@@ -245,8 +248,13 @@ void MujocoTwin::jointControlStep(Arm& arm) {
       feed_velocity = arm.command;
     }
     for (int i = 0; i < kArmJoints; ++i) {
-      arm.integral[i] = clampValue(arm.integral[i] + g.link_integral_gain * (arm.reference[i] - q[i]) * dt,
-                                   -g.link_integral_limit, g.link_integral_limit);
+      // Integrate only near the reference, so that lag during a move does
+      // not wind the integral up.
+      const double error = arm.reference[i] - q[i];
+      if (std::abs(error) < g.link_integral_band) {
+        arm.integral[i] = clampValue(arm.integral[i] + g.link_integral_gain * error * dt,
+                                     -g.link_integral_limit, g.link_integral_limit);
+      }
       const double motor_target = arm.reference[i] + arm.gravity[i] / arm.stiffness[i] + arm.integral[i] -
                                   g.link_damping[i] * (dq[i] - feed_velocity[i]) / arm.stiffness[i];
       torque[i] = g.motor_stiffness[i] * (motor_target - d->qpos[arm.motor_qpos[i]]) +
@@ -359,7 +367,8 @@ void MujocoTwin::updateInk() {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    if (!((c.geom1 == pen_geom_ && c.geom2 == paper_geom_) || (c.geom2 == pen_geom_ && c.geom1 == paper_geom_))) {
+    if (!((c.geom1 == pen_geom_ && c.geom2 == paper_geom_) ||
+          (c.geom2 == pen_geom_ && c.geom1 == paper_geom_))) {
       continue;
     }
     mjtNum wrench[6];
@@ -384,7 +393,8 @@ void MujocoTwin::updateInk() {
     return;
   }
   const Eigen::Vector2d here = (robot_to_sheet_ * point).head<2>();
-  const double share = clampValue((force - ink.force_threshold) / (ink.full_force - ink.force_threshold), 0.0, 1.0);
+  const double share =
+      clampValue((force - ink.force_threshold) / (ink.full_force - ink.force_threshold), 0.0, 1.0);
   const double width = ink.width_at_threshold + share * (ink.width_at_full_force - ink.width_at_threshold);
   inkSegment(inking_ ? last_ink_point_ : here, here, width);
   last_ink_point_ = here;

@@ -166,15 +166,15 @@ Eigen::Isometry3d RobotModel::linkPose(const std::string& link_name,
 
 LinkInertial RobotModel::rigidBodyInertial(const std::string& link_name) const {
   LinkInertial total;
-  std::function<void(const std::string&, const Eigen::Isometry3d&)> visit = [&](const std::string& name,
-                                                                               const Eigen::Isometry3d& frame) {
-    const LinkDescription& l = link(name);
-    if (l.inertial) total = combine(total, transformed(*l.inertial, frame));
-    for (const std::string& child_joint : l.child_joints) {
-      const JointDescription& j = joint(child_joint);
-      if (j.type == JointType::kFixed) visit(j.child_link, frame * j.parent_to_joint);
-    }
-  };
+  std::function<void(const std::string&, const Eigen::Isometry3d&)> visit =
+      [&](const std::string& name, const Eigen::Isometry3d& frame) {
+        const LinkDescription& l = link(name);
+        if (l.inertial) total = combine(total, transformed(*l.inertial, frame));
+        for (const std::string& child_joint : l.child_joints) {
+          const JointDescription& j = joint(child_joint);
+          if (j.type == JointType::kFixed) visit(j.child_link, frame * j.parent_to_joint);
+        }
+      };
   visit(link_name, Eigen::Isometry3d::Identity());
   return total;
 }

@@ -21,8 +21,8 @@ using JointArray = std::array<double, 7>;
 // arm still gives under load by its springs. Order s0 s1 e0 e1 w0 w1 w2.
 struct JointControllerGains {
   // Motor position loop (collocated, stiff): N·m/rad and N·m·s/rad.
-  JointArray motor_stiffness{1500, 1500, 1000, 1000, 200, 200, 200};
-  JointArray motor_damping{24, 24, 16, 16, 3, 3, 3};
+  JointArray motor_stiffness{5000, 5000, 4000, 4000, 800, 800, 800};
+  JointArray motor_damping{44, 44, 35, 35, 6.4, 6.4, 6.4};
   // Active damping of the link's swing on its spring, N·m·s/rad: the motor
   // target moves against the link velocity.
   JointArray link_damping{40, 50, 20, 25, 2.5, 2.5, 0.8};
@@ -30,16 +30,18 @@ struct JointControllerGains {
   // target offset, rad: it removes what the gravity model gets wrong.
   double link_integral_gain = 2.0;
   double link_integral_limit = 0.005;
+  // rad: the integral runs only while the link is this close to the reference.
+  double link_integral_band = 0.005;
   // Torque mode: damping of the spring's deflection rate, N·m·s/rad.
   JointArray torque_mode_spring_damping{15, 15, 12, 12, 2, 2, 2};
 };
 
 // Ink from the felt tip into the paper texture.
 struct InkConfig {
-  double force_threshold = 0.5;      // N, least normal force that leaves ink
-  double width_at_threshold = 0.001; // m, stroke width at the threshold
-  double width_at_full_force = 0.003;// m
-  double full_force = 8.0;           // N, force at which the width stops growing
+  double force_threshold = 0.5;        // N, least normal force that leaves ink
+  double width_at_threshold = 0.001;   // m, stroke width at the threshold
+  double width_at_full_force = 0.003;  // m
+  double full_force = 8.0;             // N, force at which the width stops growing
 };
 
 // Picture effects of the simulated camera, seeded.
@@ -79,10 +81,10 @@ struct TwinConfig {
   InkConfig ink;
   CameraEffects camera_effects;
   Perturbations perturbations;
-  double physics_timestep = 0.001;     // s, also Baxter's joint-control period
-  double control_period = 0.002;       // s, the user's control tick (500 Hz)
-  double command_timeout = 0.2;        // s, Baxter's joint_command_timeout
-  double position_speed_ratio = 0.3;   // Baxter's default set_speed_ratio
+  double physics_timestep = 0.001;             // s, also Baxter's joint-control period
+  double control_period = 0.002;               // s, the user's control tick (500 Hz)
+  double command_timeout = 0.2;                // s, Baxter's joint_command_timeout
+  double position_speed_ratio = 0.3;           // Baxter's default set_speed_ratio
   std::string initial_pose = "drawing_ready";  // from models/poses.yaml
   std::uint64_t seed = 1;
 };

@@ -55,10 +55,10 @@ TEST(CameraRender, TheFourDotsAppearWhereTheCameraModelPutsThem) {
   ASSERT_EQ(blobs.size(), 4u) << "expected four dark dots in the picture";
   for (const Eigen::Vector3d& dot : scene.mjcfOptions().scene.sheet.dotCenters()) {
     const Eigen::Vector2d expected = expectedPixel(scene, dot);
-    std::cout << "dot expected at " << expected.transpose() << " px, found within " << nearest(blobs, expected)
-              << " px\n";
-    EXPECT_LT(nearest(blobs, expected), 3.0) << "dot at sheet " << dot.transpose() << " expected at pixel "
-                                             << expected.transpose();
+    std::cout << "dot expected at " << expected.transpose() << " px, found within "
+              << nearest(blobs, expected) << " px\n";
+    EXPECT_LT(nearest(blobs, expected), 3.0)
+        << "dot at sheet " << dot.transpose() << " expected at pixel " << expected.transpose();
   }
 }
 
@@ -80,8 +80,8 @@ TEST(CameraRender, PaperTexturePixelsLandOnTheirSheetPoints) {
   ASSERT_EQ(blobs.size(), 6u) << "expected four dots and two square marks";
   for (const Eigen::Vector3d& mark : marks) {
     const Eigen::Vector2d expected = expectedPixel(scene, mark);
-    EXPECT_LT(nearest(blobs, expected), 2.0) << "mark at sheet " << mark.transpose() << " expected at pixel "
-                                             << expected.transpose();
+    EXPECT_LT(nearest(blobs, expected), 2.0)
+        << "mark at sheet " << mark.transpose() << " expected at pixel " << expected.transpose();
   }
 }
 

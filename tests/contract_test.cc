@@ -92,7 +92,8 @@ TEST_P(Contract, TheModeFollowsTheCommands) {
                                CommandMode::kPosition};
   for (const CommandMode mode : modes) {
     ArmCommand command{mode, JointVector::Zero()};
-    if (mode == CommandMode::kPosition || mode == CommandMode::kRawPosition) command.values = state.right.position;
+    if (mode == CommandMode::kPosition || mode == CommandMode::kRawPosition)
+      command.values = state.right.position;
     for (int t = 0; t < 10; ++t) {
       backend_->write(ArmSide::kRight, command);
       backend_->waitForNextTick();
@@ -144,7 +145,9 @@ TEST_P(Contract, CommandsWithNonFiniteValuesAreIgnored) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Contract, ::testing::ValuesIn(builtBackends()),
-                         [](const ::testing::TestParamInfo<BackendFactory>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<BackendFactory>& info) {
+                           return info.param.name;
+                         });
 
 }  // namespace
 }  // namespace baxter

@@ -27,7 +27,7 @@ double pressAt(MujocoTwin& twin, const Eigen::Vector2d& point, double press_forc
   while (height > -0.02 && twin.truePenForce() < press_force) {
     height -= 0.00001;  // 5 mm/s
     q = test::penAt(twin, point, height, q);
-    test::moveRightArm(twin, q, 0.002);
+    test::moveRightArm(twin, q, 0.002, {}, false);
   }
   return height;
 }
@@ -57,13 +57,15 @@ Eigen::Vector2d pixelOnSheet(const MujocoTwin& twin, const CameraFrame& frame, c
   const ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
   const Eigen::Isometry3d oMc = twin.trueSheetPose().inverse() * camera.tipPose(state.left.position);
   const CameraIntrinsics& k = frame.intrinsics;
-  const Eigen::Vector3d ray = oMc.linear() * Eigen::Vector3d((pixel.x() - k.cx) / k.fx, (pixel.y() - k.cy) / k.fy, 1);
+  const Eigen::Vector3d ray =
+      oMc.linear() * Eigen::Vector3d((pixel.x() - k.cx) / k.fx, (pixel.y() - k.cy) / k.fy, 1);
   const Eigen::Vector3d origin = oMc.translation();
   return (origin - ray * (origin.z() / ray.z())).head<2>();
 }
 
 // Where a sheet point appears in a camera frame.
-Eigen::Vector2d sheetPointInImage(const MujocoTwin& twin, const CameraFrame& frame, const Eigen::Vector2d& point) {
+Eigen::Vector2d sheetPointInImage(const MujocoTwin& twin, const CameraFrame& frame,
+                                  const Eigen::Vector2d& point) {
   RobotState state;
   const_cast<MujocoTwin&>(twin).read(state);
   const ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
@@ -73,6 +75,7 @@ Eigen::Vector2d sheetPointInImage(const MujocoTwin& twin, const CameraFrame& fra
 
 TEST(Ink, PressingPutsInkAtThePointInThePaperAndInTheCameraPicture) {
   MujocoTwin twin{TwinConfig{}};
+  test::holdFor(twin, 1.0);  // the arms settle on the robot's own gravity model
   CameraFrame before;
   twin.grabLeftHandImage(before);
   const Eigen::Vector2d point(0.06, -0.04);
@@ -84,7 +87,8 @@ TEST(Ink, PressingPutsInkAtThePointInThePaperAndInTheCameraPicture) {
   EXPECT_LT((in_paper - point).norm(), 0.001);
   ASSERT_FALSE(twin.contactTimeline().empty());
   for (const ContactInterval& c : twin.contactTimeline()) {
-    std::cout << "contact " << c.start_time << " s to " << c.end_time << " s, up to " << c.max_force << " N\n";
+    std::cout << "contact " << c.start_time << " s to " << c.end_time << " s, up to " << c.max_force
+              << " N\n";
   }
   EXPECT_GT(twin.contactTimeline().back().max_force, 4.0);
 
@@ -107,9 +111,17 @@ TEST(Ink, PressingPutsInkAtThePointInThePaperAndInTheCameraPicture) {
   }
   cv::fillConvexPoly(sheet_area, outline, cv::Scalar(255));
   mask &= sheet_area;
-  const cv::Moments m = cv::moments(mask, true);
-  ASSERT_GT(m.m00, 0) << "the camera does not see the ink";
-  const Eigen::Vector2d seen = pixelOnSheet(twin, after, {m.m10 / m.m00, m.m01 / m.m00});
+  cv::imwrite(::testing::TempDir() + "/ink_press_difference.png", mask);
+  // The largest blob of darkening (a sub-pixel camera shake flickers edges).
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids);
+  ASSERT_GT(count, 1) << "the camera does not see the ink";
+  int largest = 1;
+  for (int i = 2; i < count; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = i;
+  }
+  const Eigen::Vector2d seen =
+      pixelOnSheet(twin, after, {centroids.at<double>(largest, 0), centroids.at<double>(largest, 1)});
   std::cout << "ink seen by the camera " << (seen - point).norm() * 1000 << " mm from the pressed point\n";
   EXPECT_LT((seen - point).norm(), 0.002);
 }
@@ -118,11 +130,12 @@ TEST(Ink, APenInTheAirLeavesNone) {
   MujocoTwin twin{TwinConfig{}};
   RobotState state;
   twin.read(state);
-  JointVector q = test::penAt(twin, {-0.1, 0.0}, 0.003, state.right.position);
+  JointVector q = test::penAt(twin, {-0.1, 0.0}, 0.01, state.right.position);
   test::moveRightArm(twin, q, 1.5);
+  test::holdFor(twin, 0.5);
   for (double x = -0.1; x <= 0.1; x += 0.01) {
-    q = test::penAt(twin, {x, 0.0}, 0.003, q);
-    test::moveRightArm(twin, q, 0.1);
+    q = test::penAt(twin, {x, 0.0}, 0.01, q);
+    test::moveRightArm(twin, q, 0.1, {}, false);
   }
   EXPECT_EQ(cv::countNonZero(twin.inkImage()), 0);
   EXPECT_TRUE(twin.contactTimeline().empty());

@@ -16,7 +16,8 @@ TEST(TwinModel, CompilesAndStepsWithoutWarnings) {
   EXPECT_TRUE(scene.compileWarnings().empty()) << scene.compileWarnings().front();
   scene.resetToPose("drawing_ready");
   for (int i = 0; i < 2000; ++i) mj_step(scene.model(), scene.data());
-  for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(scene.data()->warning[w].number, 0) << "MuJoCo warning " << w;
+  for (int w = 0; w < mjNWARNING; ++w)
+    EXPECT_EQ(scene.data()->warning[w].number, 0) << "MuJoCo warning " << w;
   EXPECT_TRUE(takeMujocoWarnings().empty());
 }
 
@@ -128,9 +129,10 @@ TEST(TwinModel, PenTipComplianceMatchesTheSpringStiffness) {
     const Eigen::Vector3d deflection = Eigen::Vector3d(d->site_xpos + 3 * pen_tip) - start;
     const Eigen::Matrix<double, 3, kArmJoints> jp = chain.jacobian(locked).topRows<3>();
     const Eigen::Vector3d expected = jp * compliance * jp.transpose() * force;
-    std::cout << "10 N along base " << "xyz"[axis] << ": deflection " << deflection.transpose() * 1000
-              << " mm, springs imply " << expected.transpose() * 1000 << " mm, stiffness "
-              << force.norm() / expected.norm() / 1000 << " N/mm\n";
+    std::cout << "10 N along base "
+              << "xyz"[axis] << ": deflection " << deflection.transpose() * 1000 << " mm, springs imply "
+              << expected.transpose() * 1000 << " mm, stiffness " << force.norm() / expected.norm() / 1000
+              << " N/mm\n";
     EXPECT_LT((deflection - expected).norm(), 0.05 * expected.norm());
   }
 }

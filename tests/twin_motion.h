@@ -22,11 +22,12 @@ inline JointVector penAt(const MujocoTwin& twin, const Eigen::Vector2d& sheet_po
   return solution.q;
 }
 
-// Moves the right arm in a straight joint-space line to target over
-// seconds, in position mode at full speed ratio, holding the left arm;
-// calls each_tick after every tick.
+// Moves the right arm along a straight joint-space line to target over
+// seconds with a minimum-jerk profile (a compliant arm lags behind abrupt
+// starts and stops), in position mode at full speed ratio, holding the left
+// arm; calls each_tick after every tick.
 inline void moveRightArm(MujocoTwin& twin, const JointVector& target, double seconds,
-                         const std::function<void()>& each_tick = {}) {
+                         const std::function<void()>& each_tick = {}, bool smooth = true) {
   RobotState state;
   twin.read(state);
   const JointVector start = state.right.position;
@@ -34,7 +35,8 @@ inline void moveRightArm(MujocoTwin& twin, const JointVector& target, double sec
   twin.setPositionSpeedRatio(ArmSide::kRight, 1.0);
   const int ticks = std::max(1, static_cast<int>(seconds / twin.controlPeriod()));
   for (int t = 1; t <= ticks; ++t) {
-    const double s = static_cast<double>(t) / ticks;
+    const double u = static_cast<double>(t) / ticks;
+    const double s = smooth ? u * u * u * (10 - 15 * u + 6 * u * u) : u;
     twin.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
     twin.write(ArmSide::kLeft, {CommandMode::kPosition, left});
     twin.waitForNextTick();

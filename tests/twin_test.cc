@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 
 #include "twin_motion.h"
 
@@ -27,9 +28,12 @@ TEST(Twin, PositionStepSettlesAndHoldsWithinHalfADegree) {
   for (int t = 0; t < 1500; ++t) {
     twin.write(ArmSide::kRight, {CommandMode::kPosition, target});
     twin.waitForNextTick();
-    if (t >= 500) worst_after_settling = std::max(worst_after_settling, (target - rightPosition(twin)).cwiseAbs().maxCoeff());
+    if (t >= 500)
+      worst_after_settling =
+          std::max(worst_after_settling, (target - rightPosition(twin)).cwiseAbs().maxCoeff());
   }
-  std::cout << "largest joint error from 1 s to 3 s after the step: " << worst_after_settling / kDegree << " deg\n";
+  std::cout << "largest joint error from 1 s to 3 s after the step: " << worst_after_settling / kDegree
+            << " deg\n";
   EXPECT_LT(worst_after_settling, 0.5 * kDegree);
 }
 
@@ -120,7 +124,8 @@ TEST(Twin, TorqueModeWithoutGravityModelErrorAndFrictionStillHolds) {
     twin.write(ArmSide::kRight, {CommandMode::kTorque, JointVector::Zero()});
     twin.waitForNextTick();
   }
-  EXPECT_LT((twin.truePenTip() - start).norm(), 0.001) << "the compensation itself, not friction, holds the arm";
+  EXPECT_LT((twin.truePenTip() - start).norm(), 0.001)
+      << "the compensation itself, not friction, holds the arm";
 }
 
 TEST(Twin, TorqueCommandsAreClampedToTheEffortLimits) {
@@ -157,8 +162,8 @@ TEST(Twin, EndpointWrenchIsEstimatedFromTheEffortsLikeBaxters) {
     }
     twin.read(state);
     const Eigen::Vector3d estimate = state.endpoint.wrench.head<3>();
-    std::cout << "mass error " << mass_error << ": 8 N down on the pen tip estimated as " << estimate.transpose()
-              << " N\n";
+    std::cout << "mass error " << mass_error << ": 8 N down on the pen tip estimated as "
+              << estimate.transpose() << " N\n";
     if (mass_error == 0.0) {
       EXPECT_LT((estimate - Eigen::Vector3d(0, 0, -8)).norm(), 1.0);
     } else {
@@ -167,6 +172,153 @@ TEST(Twin, EndpointWrenchIsEstimatedFromTheEffortsLikeBaxters) {
       EXPECT_GT(error, 0.1);
       EXPECT_LT(error, 3.0);
     }
+  }
+}
+
+}  // namespace
+}  // namespace baxter
+
+namespace baxter {
+namespace {
+
+// Centroids of the four dots in a frame (dark compact blobs of dot size).
+std::vector<Eigen::Vector2d> dotCentroids(const cv::Mat& bgr) {
+  cv::Mat grey, dark, labels, stats, centroids;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, dark, 80, 255, cv::THRESH_BINARY_INV);
+  const int count = cv::connectedComponentsWithStats(dark, labels, stats, centroids);
+  std::vector<Eigen::Vector2d> dots;
+  for (int i = 1; i < count; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area >= 20 && area <= 400) dots.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+  }
+  return dots;
+}
+
+Eigen::Vector2d nearestDot(const std::vector<Eigen::Vector2d>& dots, const Eigen::Vector2d& p) {
+  Eigen::Vector2d best = dots.front();
+  for (const Eigen::Vector2d& d : dots) {
+    if ((d - p).norm() < (best - p).norm()) best = d;
+  }
+  return best;
+}
+
+TEST(TwinCamera, AMountingErrorMovesThePictureAsTheTrueCameraPoseSays) {
+  TwinConfig config;
+  config.perturbations.camera_rotation_deg = Eigen::Vector3d(1.0, 0.0, 0.0);  // 1° about camera x
+  config.perturbations.camera_offset_mm = Eigen::Vector3d(3.0, 0.0, 0.0);
+  MujocoTwin twin{config};
+  CameraFrame frame;
+  twin.grabLeftHandImage(frame);
+  const std::vector<Eigen::Vector2d> dots = dotCentroids(frame.image);
+  ASSERT_EQ(dots.size(), 4u);
+  RobotState state;
+  twin.read(state);
+  const Eigen::Isometry3d rMc =
+      twin.scene().robot().armChain("base", "left_hand_camera").tipPose(state.left.position);
+  Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+  error.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  error.translation() = Eigen::Vector3d(0.003, 0, 0);
+  for (const Eigen::Vector3d& dot : config.scene.sheet.dotCenters()) {
+    const Eigen::Vector3d in_sheet = twin.trueSheetPose() * dot;
+    const Eigen::Vector2d believed = frame.intrinsics.project(rMc.inverse() * in_sheet);
+    const Eigen::Vector2d truth = frame.intrinsics.project((rMc * error).inverse() * in_sheet);
+    const Eigen::Vector2d seen = nearestDot(dots, truth);
+    EXPECT_LT((seen - truth).norm(), 1.0);
+    EXPECT_GT((seen - believed).norm(), 5.0) << "1° of mounting error is about 7 px";
+  }
+}
+
+TEST(TwinCamera, IntrinsicsErrorChangesThePictureButNotTheReportedIntrinsics) {
+  TwinConfig config;
+  config.perturbations.focal_length_scale = 1.03;
+  config.perturbations.principal_point_shift_x = 6.0;
+  MujocoTwin twin{config};
+  CameraFrame frame;
+  twin.grabLeftHandImage(frame);
+  EXPECT_DOUBLE_EQ(frame.intrinsics.fx, config.scene.left_hand_camera.fx);
+  EXPECT_DOUBLE_EQ(frame.intrinsics.cx, config.scene.left_hand_camera.cx);
+  CameraIntrinsics truth = config.scene.left_hand_camera;
+  truth.fx *= 1.03;
+  truth.fy *= 1.03;
+  truth.cx += 6.0;
+  RobotState state;
+  twin.read(state);
+  const Eigen::Isometry3d cMr =
+      twin.scene().robot().armChain("base", "left_hand_camera").tipPose(state.left.position).inverse();
+  const std::vector<Eigen::Vector2d> dots = dotCentroids(frame.image);
+  ASSERT_EQ(dots.size(), 4u);
+  for (const Eigen::Vector3d& dot : config.scene.sheet.dotCenters()) {
+    const Eigen::Vector2d expected = truth.project(cMr * twin.trueSheetPose() * dot);
+    EXPECT_LT((nearestDot(dots, expected) - expected).norm(), 1.0);
+  }
+}
+
+TEST(TwinCamera, NoiseBlurAndExposureAreSeeded) {
+  TwinConfig clean;
+  TwinConfig effects = clean;
+  effects.camera_effects.noise_sigma = 4.0;
+  effects.camera_effects.blur_sigma = 0.8;
+  effects.camera_effects.exposure = 0.8;
+  effects.seed = 5;
+  MujocoTwin a{clean}, b{effects}, c{effects};
+  TwinConfig other = effects;
+  other.seed = 6;
+  MujocoTwin d{other};
+  CameraFrame fa, fb, fc, fd;
+  a.grabLeftHandImage(fa);
+  b.grabLeftHandImage(fb);
+  c.grabLeftHandImage(fc);
+  d.grabLeftHandImage(fd);
+  EXPECT_LT(cv::mean(fb.image)[0], cv::mean(fa.image)[0] * 0.9) << "exposure 0.8 darkens";
+  EXPECT_EQ(cv::norm(fb.image, fc.image, cv::NORM_INF), 0.0) << "same seed, same picture";
+  EXPECT_GT(cv::norm(fb.image, fd.image, cv::NORM_INF), 0.0) << "another seed, other noise";
+}
+
+TEST(TwinPerturbation, StifferSpringsGiveLessUnderLoad) {
+  auto giveUnderPush = [](double stiffness_scale) {
+    TwinConfig config;
+    config.perturbations.spring_stiffness_scale = stiffness_scale;
+    MujocoTwin twin{config};
+    RobotState state;
+    twin.read(state);
+    // Settle first: the robot's controller believes the nominal springs.
+    for (int t = 0; t < 750; ++t) {
+      twin.write(ArmSide::kRight, {CommandMode::kPosition, state.right.position});
+      twin.waitForNextTick();
+    }
+    const Eigen::Vector3d start = twin.truePenTip();
+    mjModel* m = twin.scene().model();
+    mjData* d = twin.scene().data();
+    const int site = mujocoId(m, mjOBJ_SITE, "right_pen_tip");
+    double give = 0;
+    for (int t = 0; t < 1000; ++t) {
+      mju_zero(d->qfrc_applied, m->nv);
+      const mjtNum force[3] = {10, 0, 0}, torque[3] = {0, 0, 0};
+      mj_applyFT(m, d, force, torque, d->site_xpos + 3 * site, m->site_bodyid[site], d->qfrc_applied);
+      twin.write(ArmSide::kRight, {CommandMode::kPosition, state.right.position});
+      twin.waitForNextTick();
+      if (t >= 500) give += (twin.truePenTip() - start).norm() / 500;  // the settled half
+    }
+    return give;
+  };
+  // The motor's position loop is in series with the spring: twice the
+  // spring stiffness takes about a third off the give.
+  const double nominal = giveUnderPush(1.0), stiffer = giveUnderPush(2.0);
+  std::cout << "10 N push: " << nominal * 1000 << " mm with nominal springs, " << stiffer * 1000
+            << " mm with springs twice as stiff\n";
+  EXPECT_LT(stiffer, 0.8 * nominal);
+}
+
+TEST(TwinConfigErrors, NameTheFieldAndTheValue) {
+  TwinConfig config;
+  config.control_period = 0.0025;
+  try {
+    MujocoTwin twin{config};
+    FAIL() << "no error for a control period of 2.5 physics steps";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("control_period"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.0025"), std::string::npos) << e.what();
   }
 }
 

@@ -2,9 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "twin_scene.h"
 
