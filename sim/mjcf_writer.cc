@@ -101,6 +101,7 @@ class Writer {
     writeBody(out, urdf_->getRoot(), nullptr, Eigen::Isometry3d::Identity(), 2);
     if (options_.include_scene) writeScene(out);
     out << "  </worldbody>\n";
+    if (options_.include_scene) writeContactPairs(out);
     writeTendonsAndActuators(out);
     writeKeyframes(out);
     out << "</mujoco>\n";
@@ -218,15 +219,10 @@ class Writer {
     }
     if (link->name.size() > 8 && link->name.compare(link->name.size() - 8, 8, "_pen_tip") == 0) {
       // The felt tip's contact: a sphere whose lowest point is the pen tip.
-      // Soft like felt: a 30 ms critically damped time constant and an
-      // impedance rising from 0.3 to 0.95 over 3 mm of indentation, which
-      // gives about 0.1 mm of indentation per 10 N and no rebound when the
-      // tip lands at 25 mm/s (a stiffer contact bounced).
       const Eigen::Isometry3d contact = frame * Eigen::Translation3d(0, 0, -0.0025);
       out << indent << "<geom name=\"" << link->name << "_contact\" type=\"sphere\" size=\"0.0025\" "
-          << posQuat(contact) << " contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\""
-          << num(options_.pen_friction) << " 0.005 0.0001\" "
-          << "solref=\"0.03 1\" solimp=\"0.3 0.95 0.003\" rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
+          << posQuat(contact) << " rgba=\"0.05 0.05 0.05 1\" group=\"1\"/>\n";
+      pen_contacts_.push_back(link->name + "_contact");
     }
     for (const auto& child : link->child_links) {
       const urdf::JointConstSharedPtr& joint = child->parent_joint;
@@ -272,10 +268,9 @@ class Writer {
         << vec(table.center_x, table.center_y, table.top_height - table_thickness / 2) << "\">\n";
     out << "      <geom name=\"table_top\" type=\"box\" size=\""
         << vec(table.length_x / 2, table.width_y / 2, table_thickness / 2)
-        << "\" material=\"table\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0 0 0\"/>\n";
+        << "\" material=\"table\" group=\"0\"/>\n";
     out << "    </body>\n";
-    // The sheet body is the sheet frame o (z into the paper). MuJoCo takes
-    // the larger friction of two geoms: the scene has none, the pen's rules.
+    // The sheet body is the sheet frame o (z into the paper).
     out << "    <body name=\"sheet\" " << posQuat(sheet.robotMsheet()) << ">\n";
     out << "      <site name=\"sheet\" size=\"0.005\" group=\"5\"/>\n";
     // The paper geom is the paper and the board under it in one solid box,
@@ -284,12 +279,31 @@ class Writer {
     const double solid = sheet.paper_thickness + sheet.board_thickness;
     out << "      <geom name=\"paper\" type=\"box\" size=\""
         << vec(sheet.width / 2, sheet.height / 2, solid / 2) << "\" pos=\"" << vec(0, 0, solid / 2)
-        << "\" material=\"paper\" contype=\"1\" conaffinity=\"1\" group=\"0\" friction=\"0 0 0\"/>\n";
+        << "\" material=\"paper\" group=\"0\"/>\n";
     out << "      <geom name=\"board\" type=\"box\" size=\""
         << vec(sheet.width / 2 + 0.02, sheet.height / 2 + 0.02, sheet.board_thickness / 2) << "\" pos=\""
         << vec(0, 0, sheet.paper_thickness + sheet.board_thickness / 2)
         << "\" material=\"board\" group=\"0\"/>\n";
     out << "    </body>\n";
+  }
+
+  // Only the felt tip touches anything, through explicit pairs: no geom takes
+  // part in MuJoCo's broad phase, which saves a tenth of each step.
+  void writeContactPairs(std::ostringstream& out) {
+    out << "  <contact>\n";
+    for (const std::string& pen : pen_contacts_) {
+      for (const char* surface : {"paper", "table_top"}) {
+        // Soft like felt: a 30 ms critically damped time constant and an
+        // impedance rising from 0.3 to 0.95 over 3 mm of indentation, which
+        // gives about 0.1 mm of indentation per 10 N and no rebound when the
+        // tip lands at 25 mm/s (a stiffer contact bounced).
+        const double f = options_.pen_friction;
+        out << "    <pair geom1=\"" << pen << "\" geom2=\"" << surface << "\" condim=\"3\" friction=\""
+            << num(f) << " " << num(f)
+            << " 0.005 0.0001 0.0001\" solref=\"0.03 1\" solimp=\"0.3 0.95 0.003\"/>\n";
+      }
+    }
+    out << "  </contact>\n";
   }
 
   void writeTendonsAndActuators(std::ostringstream& out) {
@@ -354,6 +368,7 @@ class Writer {
   RobotModel robot_;
   std::vector<std::string> joint_order_;
   std::vector<std::string> springs_;
+  std::vector<std::string> pen_contacts_;
   std::vector<std::pair<std::string, std::string>> actuated_;  // actuator name, joint
 };
 

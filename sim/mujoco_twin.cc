@@ -273,6 +273,7 @@ void MujocoTwin::waitForNextTick() {
   for (int s = 0; s < steps_per_tick_; ++s) {
     jointControlStep(*left_);
     jointControlStep(*right_);
+    if (torque_sink_) torque_sink_->insert(torque_sink_->end(), d->ctrl, d->ctrl + m->nu);
     mj_step(m, d);
   }
   updateInk();

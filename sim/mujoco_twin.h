@@ -49,6 +49,9 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   const TwinScene& scene() const { return *scene_; }
   const TwinConfig& config() const { return config_; }
   const ArmChain& internalModel(ArmSide arm) const;
+  // Appends every physics step's motor torques (d->ctrl) to sink while it
+  // is set, for replaying the same physics; nullptr stops.
+  void recordMotorTorques(std::vector<double>* sink) { torque_sink_ = sink; }
   // The true pen tip position in the robot base frame, m.
   Eigen::Vector3d truePenTip() const;
 
@@ -78,6 +81,7 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   cv::Mat ink_;
   std::vector<ContactInterval> contacts_;
   bool in_contact_ = false;
+  std::vector<double>* torque_sink_ = nullptr;
 };
 
 }  // namespace baxter

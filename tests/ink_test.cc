@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,7 +15,8 @@ namespace {
 
 // Brings the pen down on a sheet point until the true force reaches
 // press_force; returns the pen height target (m) at which it did.
-double pressAt(MujocoTwin& twin, const Eigen::Vector2d& point, double press_force) {
+double pressAt(MujocoTwin& twin, const Eigen::Vector2d& point, double press_force,
+               const std::function<void()>& each_tick = {}) {
   RobotState state;
   twin.read(state);
   JointVector q = test::penAt(twin, point, 0.02, state.right.position);
@@ -27,7 +29,7 @@ double pressAt(MujocoTwin& twin, const Eigen::Vector2d& point, double press_forc
   while (height > -0.02 && twin.truePenForce() < press_force) {
     height -= 0.00001;  // 5 mm/s
     q = test::penAt(twin, point, height, q);
-    test::moveRightArm(twin, q, 0.002, {}, false);
+    test::moveRightArm(twin, q, 0.002, each_tick, false);
   }
   return height;
 }
@@ -143,8 +145,16 @@ TEST(Ink, APenInTheAirLeavesNone) {
 
 // Draws a straight line along sheet x at a constant speed; returns the
 // twin's final state for inspection.
-void drawLine(MujocoTwin& twin, double x0, double x1, double y, double speed) {
-  const double height = pressAt(twin, {x0, y}, 2.5);
+// Returns the extent along x of the true pen tip while it pressed hard
+// enough to ink.
+std::pair<double, double> drawLine(MujocoTwin& twin, double x0, double x1, double y, double speed) {
+  std::pair<double, double> inked{1e9, -1e9};
+  const auto track = [&] {
+    if (twin.truePenForce() < twin.config().ink.force_threshold) return;
+    const double x = twin.truePenTipInSheet().x();
+    inked = {std::min(inked.first, x), std::max(inked.second, x)};
+  };
+  const double height = pressAt(twin, {x0, y}, 2.5, track);
   RobotState state;
   twin.read(state);
   JointVector q = state.right.position;
@@ -157,13 +167,15 @@ void drawLine(MujocoTwin& twin, double x0, double x1, double y, double speed) {
     twin.write(ArmSide::kRight, {CommandMode::kPosition, q});
     twin.write(ArmSide::kLeft, {CommandMode::kPosition, state.left.position});
     twin.waitForNextTick();
+    track();
   }
-  test::holdFor(twin, 0.2);
+  test::holdFor(twin, 0.2, track);
+  return inked;
 }
 
 TEST(Ink, AStraightLineAtConstantSpeedHasTheRightLength) {
   MujocoTwin twin{TwinConfig{}};
-  drawLine(twin, -0.05, 0.05, 0.03, 0.05);
+  const auto [pen_from, pen_to] = drawLine(twin, -0.05, 0.05, 0.03, 0.05);
   clearTheView(twin);
   cv::imwrite(::testing::TempDir() + "/ink_line_paper.png", twin.inkImage());
   CameraFrame frame;
@@ -189,8 +201,12 @@ TEST(Ink, AStraightLineAtConstantSpeedHasTheRightLength) {
   const double line_y = (rows[rows.size() / 2] + 0.5) / ppm - twin.config().scene.sheet.height / 2;
   std::cout << "line: " << length * 1000 << " mm long, " << width * 1000 << " mm wide, at y " << line_y * 1000
             << " mm\n";
-  // 100 mm of travel plus the round ends of a 1-3 mm wide stroke.
-  EXPECT_NEAR(length, 0.100 + width, 0.003);
+  // The ink covers exactly where the pen tip pressed, plus the round ends
+  // of the stroke; the arm itself tracks the commanded 100 mm within a few.
+  const double pressed = pen_to - pen_from;
+  std::cout << "the pen tip pressed along " << pressed * 1000 << " mm\n";
+  EXPECT_NEAR(length, pressed + width, 0.001);
+  EXPECT_NEAR(pressed, 0.100, 0.005);
   EXPECT_GE(width, 0.001);
   EXPECT_LE(width, 0.0033);
   EXPECT_NEAR(line_y, 0.03, 0.001);

@@ -45,11 +45,12 @@ inline void moveRightArm(MujocoTwin& twin, const JointVector& target, double sec
 }
 
 // Holds both arms where they are commanded for seconds.
-inline void holdFor(MujocoTwin& twin, double seconds) {
-  RobotState state;
-  twin.read(state);
+inline void holdFor(MujocoTwin& twin, double seconds, const std::function<void()>& each_tick = {}) {
   const int ticks = static_cast<int>(seconds / twin.controlPeriod());
-  for (int t = 0; t < ticks; ++t) twin.waitForNextTick();
+  for (int t = 0; t < ticks; ++t) {
+    twin.waitForNextTick();
+    if (each_tick) each_tick();
+  }
 }
 
 }  // namespace baxter::test

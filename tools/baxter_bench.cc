@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "mujoco_twin.h"
+#include "pose_solver.h"
 #include "twin_scene.h"
 
 namespace {
@@ -50,6 +52,103 @@ double measureRenderMilliseconds(baxter::TwinScene& scene, int frames) {
   return secondsSince(start) * 1000.0 / frames;
 }
 
+// One logged control tick, as a drawing session keeps it.
+struct TickRecord {
+  double time;
+  baxter::JointVector position, velocity, effort, command;
+  Eigen::Vector3d pen_tip;
+  Eigen::Matrix<double, 6, 1> wrench;
+};
+
+// Joint targets at 500 Hz that bring the pen down onto the sheet and draw a
+// circle of 10 cm diameter at 5 cm/s, 1 mm below the paper surface.
+std::vector<baxter::JointVector> circleDrawingMotion(const baxter::MujocoTwin& twin) {
+  using namespace baxter;
+  const ArmChain chain = twin.scene().robot().armChain("base", "right_pen_tip");
+  const double period = twin.controlPeriod();
+  const double radius = 0.05, speed = 0.05;
+  JointVector q = twin.scene().poses().get("drawing_ready").right;
+  std::vector<JointVector> motion;
+  auto target = [&](double x, double y, double height) {
+    PoseTarget t;
+    t.pose = twin.trueSheetPose() * Eigen::Translation3d(x, y, -height);
+    t.free_rotation_about_z = true;
+    q = solvePose(chain, t, q).q;
+    return q;
+  };
+  const JointVector start = q;
+  const JointVector above = target(-radius, 0, 0.03);
+  for (int t = 1; t <= 1000; ++t) {  // 2 s to above the circle's start
+    const double u = t / 1000.0, s = u * u * u * (10 - 15 * u + 6 * u * u);
+    motion.push_back(start + (above - start) * s);
+  }
+  for (int t = 1; t <= 500; ++t) motion.push_back(target(-radius, 0, 0.03 - 0.031 * t / 500.0));
+  const int ticks = static_cast<int>(2 * M_PI * radius / speed / period);
+  for (int t = 0; t < ticks; ++t) {
+    const double a = 2 * M_PI * t / ticks;
+    motion.push_back(target(-radius * std::cos(a), -radius * std::sin(a), -0.001));
+  }
+  return motion;
+}
+
+struct TwinFigures {
+  double real_time_factor;
+  double overhead;
+  double simulated_seconds;
+  double ink_fraction;
+};
+
+// The twin following the drawing motion with control at 500 Hz and a log
+// of every tick, then the same physics replayed with raw mj_step from the
+// recorded motor torques: the difference is the twin's own cost.
+TwinFigures measureTwin() {
+  using namespace baxter;
+  MujocoTwin twin{TwinConfig{}};
+  const std::vector<JointVector> motion = circleDrawingMotion(twin);
+  mjModel* m = twin.scene().model();
+  mjData* d = twin.scene().data();
+  const std::vector<mjtNum> initial_qpos(d->qpos, d->qpos + m->nq), initial_qvel(d->qvel, d->qvel + m->nv);
+  const double initial_time = d->time;
+  std::vector<TickRecord> log(motion.size());
+  std::vector<double> torques;
+  torques.reserve(motion.size() * 3 * m->nu);
+  twin.recordMotorTorques(&torques);
+  RobotState state;
+  twin.read(state);
+  const JointVector left_hold = state.left.position;
+  twin.setPositionSpeedRatio(ArmSide::kRight, 1.0);
+  const auto start = Clock::now();
+  for (size_t t = 0; t < motion.size(); ++t) {
+    twin.write(ArmSide::kRight, {CommandMode::kPosition, motion[t]});
+    twin.write(ArmSide::kLeft, {CommandMode::kPosition, left_hold});
+    twin.waitForNextTick();
+    twin.read(state);
+    log[t] = {state.time,
+              state.right.position,
+              state.right.velocity,
+              state.right.effort,
+              motion[t],
+              state.endpoint.pose.translation(),
+              state.endpoint.wrench};
+  }
+  const double twin_seconds = secondsSince(start);
+  twin.recordMotorTorques(nullptr);
+  const double simulated = d->time - initial_time;
+  const double ink = cv::countNonZero(twin.inkImage()) / static_cast<double>(twin.inkImage().total());
+
+  mj_resetData(m, d);
+  std::copy(initial_qpos.begin(), initial_qpos.end(), d->qpos);
+  std::copy(initial_qvel.begin(), initial_qvel.end(), d->qvel);
+  const size_t steps = torques.size() / m->nu;
+  const auto raw_start = Clock::now();
+  for (size_t i = 0; i < steps; ++i) {
+    std::copy(torques.begin() + i * m->nu, torques.begin() + (i + 1) * m->nu, d->ctrl);
+    mj_step(m, d);
+  }
+  const double raw_seconds = secondsSince(raw_start);
+  return {simulated / twin_seconds, twin_seconds / raw_seconds - 1.0, simulated, ink};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +167,16 @@ int main(int argc, char** argv) {
     figures["timestep_s"] = scene.model()->opt.timestep;
     figures["mj_step_rtf"] = measureStepRealTimeFactor(scene, seconds);
     figures["render_ms_640x400"] = measureRenderMilliseconds(scene, frames);
+    // The median of three runs of the twin.
+    std::vector<TwinFigures> runs;
+    for (int i = 0; i < 3; ++i) runs.push_back(measureTwin());
+    std::sort(runs.begin(), runs.end(), [](const TwinFigures& a, const TwinFigures& b) {
+      return a.real_time_factor < b.real_time_factor;
+    });
+    figures["twin_rtf"] = runs[1].real_time_factor;
+    figures["twin_overhead"] = runs[1].overhead;
+    figures["twin_sim_seconds"] = runs[1].simulated_seconds;
+    figures["twin_ink_fraction"] = runs[1].ink_fraction;
     if (json) {
       std::cout << figures.dump() << "\n";
     } else {
