@@ -1,7 +1,9 @@
 # The ctest suite, in layers: core unit tests (no MuJoCo), parity of the
-# core's kinematics and dynamics with MuJoCo's, the twin's model, rendering.
-# Every test name starts with its topic so that `ctest -R parity` and the
-# like select a layer.
+# core's kinematics and dynamics with MuJoCo's, the contract and the twin,
+# rendering. Each tests/<topic>_test.cc is one executable whose test names
+# start with "<topic>." so that `ctest -R parity` and the like select a
+# layer. A test file that uses the twin (it includes a sim/ header) is built
+# only with the MuJoCo backend.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -13,27 +15,24 @@ add_test(NAME src_isolation.catches_a_mujoco_include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
 set_tests_properties(src_isolation.catches_a_mujoco_include PROPERTIES WILL_FAIL TRUE)
 
-function(baxter_test name prefix)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(source IN LISTS test_sources)
+  get_filename_component(name ${source} NAME_WE)
+  string(REGEX REPLACE "_test$" "" topic ${name})
+  file(READ ${source} content)
+  set(needs_twin FALSE)
+  if(content MATCHES "#include \"(mujoco_|twin_|mjcf_|offscreen_)")
+    set(needs_twin TRUE)
+  endif()
+  if(needs_twin AND NOT BAXTER_WITH_MUJOCO)
+    continue()
+  endif()
+  add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} TEST_PREFIX "${prefix}." DISCOVERY_TIMEOUT 60)
-endfunction()
-
-baxter_test(kinematics_test kinematics kinematics_test.cc)
-target_link_libraries(kinematics_test PRIVATE baxter_core)
-
-if(BAXTER_WITH_MUJOCO)
-  baxter_test(parity_test parity parity_test.cc)
-  target_link_libraries(parity_test PRIVATE baxter_sim)
-  baxter_test(twin_model_test twin_model twin_model_test.cc)
-  target_link_libraries(twin_model_test PRIVATE baxter_sim)
-  baxter_test(contract_test contract contract_test.cc)
-  target_link_libraries(contract_test PRIVATE baxter_sim)
-  baxter_test(twin_test twin twin_test.cc)
-  target_link_libraries(twin_test PRIVATE baxter_sim)
-  baxter_test(ink_test ink ink_test.cc)
-  target_link_libraries(ink_test PRIVATE baxter_sim)
-  baxter_test(camera_render_test camera_render camera_render_test.cc)
-  target_link_libraries(camera_render_test PRIVATE baxter_sim)
-endif()
+  if(needs_twin)
+    target_link_libraries(${name} PRIVATE baxter_sim GTest::gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE baxter_core GTest::gtest_main)
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${topic}." DISCOVERY_TIMEOUT 60)
+endforeach()
