@@ -43,6 +43,7 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_blob visp_vision)
 
 add_subdirectory(src)
 if(BAXTER_WITH_MUJOCO)

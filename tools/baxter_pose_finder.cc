@@ -28,9 +28,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Solve the drawing_ready pose for the default scene"};
   // Pen tip above the near-right corner of the table, outside the sheet,
   // where the right arm leaves the camera's view of the sheet clear.
-  std::vector<double> pen_position{0.40, -0.42, -0.08};
-  double camera_height = 0.45;
-  double camera_offset_y = 0.10;
+  std::vector<double> pen_position{0.38, -0.55, -0.05};
+  double camera_height = 0.6;
+  double camera_offset_y = 0.05;
   app.add_option("--pen-position", pen_position, "pen tip position in the robot base frame, m")
       ->expected(3)
       ->capture_default_str();
