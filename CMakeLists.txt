@@ -14,6 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
+set(BAXTER_SOURCE_EXCLUDE "" CACHE STRING "Regular expression of src/ and tests/ files to leave out of the build (work in progress)")
 
 find_package(mujoco QUIET)
 find_package(roscpp QUIET)
@@ -41,7 +42,16 @@ set(BAXTER_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+# SVG++ (header-only, Debian's libsvgpp-dev, with its rapidxml_ns parser) on
+# Boost's headers: the SVG reader of the stroke planner.
+find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp)
+find_path(RAPIDXML_NS_INCLUDE_DIR rapidxml_ns/rapidxml_ns.hpp)
+find_package(Boost 1.66 REQUIRED)
+if(NOT SVGPP_INCLUDE_DIR OR NOT RAPIDXML_NS_INCLUDE_DIR)
+  message(FATAL_ERROR "SVG++ (Debian package libsvgpp-dev) is needed to read SVG drawings")
+endif()
+include_directories(SYSTEM ${SVGPP_INCLUDE_DIR} ${RAPIDXML_NS_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_blob visp_vision)
 

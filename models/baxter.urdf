@@ -963,7 +963,9 @@
       <inertia ixx="1e-8" ixy="0" ixz="0" iyy="1e-8" iyz="0" izz="1e-8"/>
     </inertial>
   </link>
-  <!-- Left electric gripper, standard narrow fingers (finger length 0.075).
+  <!-- Left electric gripper, without its fingers: the left arm only carries the hand camera,
+       and closed fingers hang 4 to 12 cm in front of its lens, hiding a corner of the sheet in
+       the top of the picture. The endpoint frame stays where standard fingers would put it.
        baxter_common names the base joint `left_gripper_base`; here `left_gripper_base_joint`. -->
   <joint name="left_gripper_base_joint" type="fixed">
     <parent link="left_hand"/>
@@ -987,55 +989,6 @@
     <collision>
       <origin xyz="0 0 0.025" rpy="0 0 0"/>
       <geometry><box size="0.08 0.05 0.05"/></geometry>
-    </collision>
-  </link>
-  <!-- Fingers closed on nothing: inner faces at y = +/-0.001. In baxter_common the fingers
-       are prismatic joints along y named l_gripper_l_finger_joint / l_gripper_r_finger_joint;
-       this project does not move the gripper, so they are fixed. -->
-  <joint name="left_gripper_l_finger_joint" type="fixed">
-    <parent link="left_gripper_base"/>
-    <child link="left_gripper_l_finger"/>
-    <origin xyz="0 0.001 0.02" rpy="0 0 0"/>
-  </joint>
-  <link name="left_gripper_l_finger">
-    <!-- Finger 0.02 kg + tip 0.01 kg. The published finger inertias (0.01 kg*m^2) are far
-         too large; here the solid-box inertia of the finger box. -->
-    <inertial>
-      <origin xyz="0 0.00325 0.0375" rpy="0 0 0"/>
-      <mass value="0.03"/>
-      <inertia ixx="1.4168125e-05" ixy="0" ixz="0" iyy="1.480640625e-05" iyz="0" izz="8.4953125e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 0.00325 0.0375" rpy="0 0 0"/>
-      <geometry><box size="0.01725 0.0065 0.075"/></geometry>
-      <material name="black"/>
-    </visual>
-    <collision>
-      <origin xyz="0 0.00325 0.0375" rpy="0 0 0"/>
-      <geometry><box size="0.01725 0.0065 0.075"/></geometry>
-    </collision>
-  </link>
-  <joint name="left_gripper_r_finger_joint" type="fixed">
-    <parent link="left_gripper_base"/>
-    <child link="left_gripper_r_finger"/>
-    <origin xyz="0 -0.001 0.02" rpy="0 0 0"/>
-  </joint>
-  <link name="left_gripper_r_finger">
-    <!-- Finger 0.02 kg + tip 0.01 kg. The published finger inertias (0.01 kg*m^2) are far
-         too large; here the solid-box inertia of the finger box. -->
-    <inertial>
-      <origin xyz="0 -0.00325 0.0375" rpy="0 0 0"/>
-      <mass value="0.03"/>
-      <inertia ixx="1.4168125e-05" ixy="0" ixz="0" iyy="1.480640625e-05" iyz="0" izz="8.4953125e-07"/>
-    </inertial>
-    <visual>
-      <origin xyz="0 -0.00325 0.0375" rpy="0 0 0"/>
-      <geometry><box size="0.01725 0.0065 0.075"/></geometry>
-      <material name="black"/>
-    </visual>
-    <collision>
-      <origin xyz="0 -0.00325 0.0375" rpy="0 0 0"/>
-      <geometry><box size="0.01725 0.0065 0.075"/></geometry>
     </collision>
   </link>
   <!-- Endpoint: finger_length 0.075 + 0.02. Dummy inertial as for the other frames

@@ -3,6 +3,9 @@
 # session. It links none of MuJoCo, OSMesa or ROS; tests/src_isolation
 # checks the includes. Every .cc file here belongs to it.
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(BAXTER_SOURCE_EXCLUDE)
+  list(FILTER core_sources EXCLUDE REGEX "${BAXTER_SOURCE_EXCLUDE}")
+endif()
 add_library(baxter_core ${core_sources})
 target_include_directories(baxter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 target_compile_definitions(baxter_core PRIVATE BAXTER_MODELS_DIR="${BAXTER_MODELS_DIR}")

@@ -1,5 +1,7 @@
 #include "scene_config.h"
 
+#include <algorithm>
+
 namespace baxter {
 
 Eigen::Isometry3d SheetConfig::robotMsheet() const {
@@ -13,6 +15,20 @@ Eigen::Isometry3d SheetConfig::robotMsheet() const {
                   Eigen::AngleAxisd(tilt_about_y, Eigen::Vector3d::UnitY()).toRotationMatrix();
   pose.translation() = center;
   return pose;
+}
+
+void SheetConfig::restOnTable(double table_top) {
+  // The board's underside corners (the MJCF adds a 2 cm border).
+  const Eigen::Isometry3d pose = robotMsheet();
+  double lowest = 1e9;
+  for (const double x : {-1.0, 1.0}) {
+    for (const double y : {-1.0, 1.0}) {
+      const Eigen::Vector3d corner(x * (width / 2 + 0.02), y * (height / 2 + 0.02),
+                                   paper_thickness + board_thickness);
+      lowest = std::min(lowest, (pose * corner).z());
+    }
+  }
+  center.z() += table_top - lowest;
 }
 
 std::array<Eigen::Vector3d, 4> SheetConfig::dotCenters() const {

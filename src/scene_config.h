@@ -43,6 +43,10 @@ struct SheetConfig {
   Eigen::Isometry3d robotMsheet() const;
   // The four dot centres in the sheet frame, clockwise from the upper-left.
   std::array<Eigen::Vector3d, 4> dotCenters() const;
+  // Raises or lowers the sheet so that the lowest corner of its drawing
+  // board rests on a table top at height table_top (m): a tilted board
+  // propped up on the table rather than sunk into it.
+  void restOnTable(double table_top);
 };
 
 // Everything in the scene the robot draws in.

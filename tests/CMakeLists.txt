@@ -16,6 +16,9 @@ add_test(NAME src_isolation.catches_a_mujoco_include
 set_tests_properties(src_isolation.catches_a_mujoco_include PROPERTIES WILL_FAIL TRUE)
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+if(BAXTER_SOURCE_EXCLUDE)
+  list(FILTER test_sources EXCLUDE REGEX "${BAXTER_SOURCE_EXCLUDE}")
+endif()
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "_test$" "" topic ${name})

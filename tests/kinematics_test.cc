@@ -201,10 +201,10 @@ TEST_F(Kinematics, ArmMassesIncludeGripperAndPen) {
     left += l.joint(i).mass;
     right += r.joint(i).mass;
   }
-  // 19.71 kg of arm (BAXTER.md §2) plus gripper, fingers, dummy frames; the
-  // right one also carries the 15 g pen.
-  EXPECT_NEAR(left, 19.71 + 0.3 + 2 * 0.03, 0.01);
-  EXPECT_NEAR(right - left, 0.015, 1e-3);
+  // 19.71 kg of arm (BAXTER.md §2) plus the gripper base and dummy frames;
+  // the right one also carries two fingers and the 15 g pen.
+  EXPECT_NEAR(left, 19.71 + 0.3, 0.01);
+  EXPECT_NEAR(right - left, 2 * 0.03 + 0.015, 1e-3);
 }
 
 TEST(RobotModelErrors, NameTheFileAndTheProblem) {

@@ -37,6 +37,11 @@ int main(int argc, char** argv) {
   app.add_option("--camera-height", camera_height, "camera height above the sheet, m")->capture_default_str();
   app.add_option("--camera-offset-y", camera_offset_y, "camera offset towards the robot's left, m")
       ->capture_default_str();
+  // Aiming beyond the sheet's centre moves the sheet down in the picture.
+  double camera_aim_beyond = 0.0;
+  app.add_option("--camera-aim-beyond", camera_aim_beyond,
+                 "aim point beyond the sheet centre (away from the robot), m")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     using namespace baxter;
@@ -56,7 +61,8 @@ int main(int argc, char** argv) {
     PoseTarget camera;
     const Eigen::Vector3d centre = rMo.translation();
     const Eigen::Vector3d position = centre + Eigen::Vector3d(0, camera_offset_y, camera_height);
-    const Eigen::Vector3d z = (centre - position).normalized();
+    const Eigen::Vector3d aim = centre + Eigen::Vector3d(camera_aim_beyond, 0, 0);
+    const Eigen::Vector3d z = (aim - position).normalized();
     const Eigen::Vector3d sheet_x = rMo.linear().col(0);
     const Eigen::Vector3d x = (sheet_x - sheet_x.dot(z) * z).normalized();
     camera.pose.linear().col(0) = x;
