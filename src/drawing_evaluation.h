@@ -1,0 +1,65 @@
+// Judging a drawing (the thesis's section 6 and beyond): a front view of the
+// drawing zone from the camera picture, the expected and planned pictures
+// from pen paths, the thesis's match value (matchShapes with Hu moments,
+// eq. 30) and metric measures in sheet millimetres that do not share its
+// known false-perfect failure (OpenCV issue 16997).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace baxter {
+
+// The front view: the drawing zone between the four dot centres, seen
+// square on, at a fixed scale. Pixel (0, 0) is the upper-left dot's centre.
+struct FrontView {
+  double px_per_mm = 2.0;
+  double zone_width = 0.380;   // m, between the dot centres along sheet x
+  double zone_height = 0.250;  // m, along sheet y
+  double dot_blank_mm = 11.0;  // half side of the square blanked over each dot
+
+  cv::Size size() const;
+  // The front-view pixel of a sheet point (m, sheet frame).
+  cv::Point2d pixel(const Eigen::Vector2d& sheet_point) const;
+};
+
+// A pen path on the sheet: sheet-frame points (m), one polyline per stroke.
+using SheetPolylines = std::vector<std::vector<Eigen::Vector2d>>;
+
+// A drawing as the measures see it: the ink (255 on 0) and its centre line
+// (one pixel wide).
+struct DrawingImage {
+  cv::Mat ink;
+  cv::Mat centre_line;
+};
+
+// The camera picture warped to the front view (grey), from the dot centres
+// in the picture (clockwise from the upper-left).
+cv::Mat warpToFrontView(const cv::Mat& camera_image, const std::array<Eigen::Vector2d, 4>& dot_pixels,
+                        const FrontView& view);
+
+// The ink of a front view: dark pixels (below threshold, 0-255) with the
+// dots' corners blanked, and its centre line by Guo-Hall thinning.
+DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, int threshold = 150);
+
+// The expected or planned drawing from pen paths: a filled circle of the
+// stroke width at every point (the thesis's way), joined between points.
+DrawingImage pathImage(const SheetPolylines& paths, const FrontView& view, double stroke_width_m = 0.002);
+
+// How a drawing compares with the expected one.
+struct DrawingComparison {
+  double match = 0.0;            // matchShapes I1 on Hu moments (eq. 30), lower is better, 0 identical
+  double chamfer_mm = 0.0;       // symmetric mean distance between the centre lines
+  double p95_distance_mm = 0.0;  // 95th percentile of both directions' distances
+  double coverage = 0.0;         // fraction of the expected line with ink within the tolerance
+  double spurious_ink = 0.0;     // fraction of the ink farther than the tolerance from any expected line
+};
+
+// Compares a drawing with the expected one; tolerance 1.5 mm by default.
+// An empty drawing gives coverage 0 and infinite distances.
+DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingImage& drawn,
+                                  const FrontView& view, double tolerance_mm = 1.5);
+
+}  // namespace baxter
