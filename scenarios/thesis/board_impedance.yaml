@@ -1,0 +1,15 @@
+# The thesis's drawing: tic-tac-toe board, two vertical then two horizontal lines, top to bottom, left to right, at 0.1 m/s, drawn with the operational-space impedance controller
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: board_impedance
+description: tic-tac-toe board, two vertical then two horizontal lines, top to bottom, left to right, at 0.1 m/s, impedance controller
+seed: 1
+input:
+  kind: shape
+  shape: board
+  width_mm: 210
+  height_mm: 210
+planning:
+  max_speed: 0.1
+controller:
+  type: impedance

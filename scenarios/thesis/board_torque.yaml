@@ -1,0 +1,15 @@
+# The thesis's experiment: tic-tac-toe board, two vertical then two horizontal lines, top to bottom, left to right, at 0.1 m/s, drawn with the thesis's joint-space torque controller (eq. 27)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: board_torque
+description: tic-tac-toe board, two vertical then two horizontal lines, top to bottom, left to right, at 0.1 m/s, torque controller
+seed: 1
+input:
+  kind: shape
+  shape: board
+  width_mm: 210
+  height_mm: 210
+planning:
+  max_speed: 0.1
+controller:
+  type: torque

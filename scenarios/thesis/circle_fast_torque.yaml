@@ -1,0 +1,14 @@
+# The thesis's experiment: circle of 10 cm diameter from its leftmost point, clockwise, at 0.05 m/s, drawn with the thesis's joint-space torque controller (eq. 27)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: circle_fast_torque
+description: circle of 10 cm diameter from its leftmost point, clockwise, at 0.05 m/s, torque controller
+seed: 1
+input:
+  kind: shape
+  shape: circle
+  diameter_mm: 100
+planning:
+  max_speed: 0.05
+controller:
+  type: torque

@@ -1,0 +1,14 @@
+# The thesis's drawing: a circle for the game, 5 cm, at 0.025 m/s, drawn with the operational-space impedance controller
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: circle_mark_impedance
+description: a circle for the game, 5 cm, at 0.025 m/s, impedance controller
+seed: 1
+input:
+  kind: shape
+  shape: circle_mark
+  diameter_mm: 50
+planning:
+  max_speed: 0.025
+controller:
+  type: impedance

@@ -1,0 +1,14 @@
+# The thesis's experiment: a circle for the game, 5 cm, at 0.025 m/s, drawn with the thesis's joint-space torque controller (eq. 27)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: circle_mark_torque
+description: a circle for the game, 5 cm, at 0.025 m/s, torque controller
+seed: 1
+input:
+  kind: shape
+  shape: circle_mark
+  diameter_mm: 50
+planning:
+  max_speed: 0.025
+controller:
+  type: torque

@@ -1,0 +1,14 @@
+# The thesis's drawing: circle of 10 cm diameter from its leftmost point, clockwise, at 0.025 m/s, drawn with the position-mode baseline
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: circle_slow_position
+description: circle of 10 cm diameter from its leftmost point, clockwise, at 0.025 m/s, position controller
+seed: 1
+input:
+  kind: shape
+  shape: circle
+  diameter_mm: 100
+planning:
+  max_speed: 0.025
+controller:
+  type: position

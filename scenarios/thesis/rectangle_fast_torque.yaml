@@ -1,0 +1,15 @@
+# The thesis's experiment: rectangle 30 x 15 cm from its upper-left corner, clockwise, at 0.1 m/s, drawn with the thesis's joint-space torque controller (eq. 27)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: rectangle_fast_torque
+description: rectangle 30 x 15 cm from its upper-left corner, clockwise, at 0.1 m/s, torque controller
+seed: 1
+input:
+  kind: shape
+  shape: rectangle
+  width_mm: 300
+  height_mm: 150
+planning:
+  max_speed: 0.1
+controller:
+  type: torque

@@ -1,0 +1,14 @@
+# The thesis's drawing: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, drawn with the operational-space impedance controller
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: smiley_impedance
+description: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, impedance controller
+seed: 1
+input:
+  kind: shape
+  shape: smiley
+  size_mm: 200
+planning:
+  max_speed: 0.05
+controller:
+  type: impedance

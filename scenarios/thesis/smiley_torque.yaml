@@ -1,0 +1,14 @@
+# The thesis's experiment: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, drawn with the thesis's joint-space torque controller (eq. 27)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: smiley_torque
+description: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, torque controller
+seed: 1
+input:
+  kind: shape
+  shape: smiley
+  size_mm: 200
+planning:
+  max_speed: 0.05
+controller:
+  type: torque

@@ -1,0 +1,14 @@
+# The thesis's experiment: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, drawn with the thesis's velocity controller with force-adaptive height (Algorithm 4)
+# (thesis section 8). Defaults fill every field not given here; the
+# effective scenario is written beside the results.
+name: smiley_velocity
+description: smiley of about 20 cm (outer circle, eyes, mouth) at 0.05 m/s, velocity controller
+seed: 1
+input:
+  kind: shape
+  shape: smiley
+  size_mm: 200
+planning:
+  max_speed: 0.05
+controller:
+  type: velocity
