@@ -1,0 +1,41 @@
+// What a drawing leaves behind: pictures, the log, plots, metrics.json and a
+// one-page report, written into a folder so that a half-written folder is
+// never left looking like a result.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "drawing_session.h"
+#include "scenario.h"
+
+namespace baxter {
+
+// What the report needs beside the session's own result.
+struct RunContext {
+  const Scenario* scenario = nullptr;
+  std::string effective_scenario;               // YAML text
+  std::string strokes_svg;                      // the planned strokes as SVG
+  std::map<std::string, std::string> versions;  // library -> version
+  double wall_time_s = 0.0;
+  // Ground truth, when the backend is the twin.
+  bool have_truth = false;
+  Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();
+};
+
+// The numbers of metrics.json.
+nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& context);
+
+// Whether every bound of the scenario holds; the failures as text.
+std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Scenario& scenario);
+
+// Writes expected.png, planned.png, drawn.png, camera_before.png,
+// camera_after.png, strokes.svg, log.csv, the plots, metrics.json,
+// scenario.yaml and report.html into directory (created, or replaced with
+// the old one kept as directory.previous). Throws naming the folder when it
+// cannot be written.
+void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
+                     const RunContext& context);
+
+}  // namespace baxter
