@@ -59,19 +59,19 @@ struct SceneConfig {
 // The series elastic actuators between each arm motor and its link.
 struct SeriesElasticConfig {
   // N·m/rad, order s0 s1 e0 e1 w0 w1 w2. Commonly quoted, unverified values
-  // (see BAXTER.md §3.1).
+  // (the Hardware Specifications page could not be checked).
   std::array<double, 7> spring_stiffness{843, 843, 843, 843, 250, 250, 250};
   // kg·m^2, reflected rotor inertia on the motor side.
   std::array<double, 7> motor_armature{0.15, 0.15, 0.10, 0.10, 0.02, 0.02, 0.02};
   // N·m·s/rad, viscous friction of the gear train on the motor side.
   std::array<double, 7> motor_damping{2.0, 2.0, 1.5, 1.5, 0.3, 0.3, 0.3};
   // N·m, dry friction of each gear train (static and sliding), after the
-  // figures fitted to Rethink data in Klampt (BAXTER.md §3.4), rounded.
+  // figures Klampt fitted to Rethink data, rounded.
   std::array<double, 7> motor_friction{1.0, 2.0, 2.0, 1.0, 1.5, 1.2, 0.1};
   // N·m, what each motor can deliver. Above the URDF's effort limits (which
   // Baxter enforces on user commands) for s1: the real shoulder carries part
   // of the arm's weight on a support spring, which baxter_simulator also
-  // stands for with a 100 N·m s1 limit (BAXTER.md §3.1).
+  // stands for with a 100 N·m s1 limit (baxter_common pull request 45).
   std::array<double, 7> motor_torque_limit{50, 100, 50, 50, 15, 15, 15};
   // N·m·s/rad, internal damping of the spring itself.
   std::array<double, 7> spring_damping{1.0, 1.0, 1.0, 1.0, 0.2, 0.2, 0.2};

@@ -30,7 +30,8 @@ Eigen::Isometry3d standardDh(double theta, double d, double a, double alpha) {
   return t;
 }
 
-// BAXTER.md §1.5: the standard DH table, from the s0 axis frame to the hand.
+// The standard DH table of Baxter (Ju, Yang, Ma 2014, with the URDF's
+// unrounded lengths), from the s0 axis frame to the hand.
 Eigen::Isometry3d handFromDh(const Eigen::Isometry3d& base_to_mount, const JointVector& q) {
   const double half_pi = M_PI / 2;
   const double d[7] = {0.27035, 0, 0.102 + 0.26242, 0, 0.10359 + 0.2707, 0, 0.115975 + 0.11355};
@@ -61,7 +62,7 @@ TEST_F(Kinematics, PublishedHandPositionsOfKnownPoses) {
   const JointPoses poses = JointPoses::load(defaultPosesPath());
   struct Known {
     std::string pose;
-    Eigen::Vector3d right_hand;  // BAXTER.md §6; the left hand has y negated
+    Eigen::Vector3d right_hand;  // baxter_interface / baxter_tools poses; left: y negated
   };
   const Known known[] = {{"neutral", {0.634, -0.829, 0.219}}, {"untuck", {0.571, -0.181, 0.271}}};
   for (const std::string side : {"left", "right"}) {
@@ -201,7 +202,7 @@ TEST_F(Kinematics, ArmMassesIncludeGripperAndPen) {
     left += l.joint(i).mass;
     right += r.joint(i).mass;
   }
-  // 19.71 kg of arm (BAXTER.md §2) plus the gripper base and dummy frames;
+  // 19.71 kg of arm (baxter_common v1.2.0) plus the gripper base and dummy frames;
   // the right one also carries two fingers and the 15 g pen.
   EXPECT_NEAR(left, 19.71 + 0.3, 0.01);
   EXPECT_NEAR(right - left, 2 * 0.03 + 0.015, 1e-3);
