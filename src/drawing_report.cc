@@ -123,7 +123,9 @@ cv::Mat onPaper(const cv::Mat& ink) {
   return picture;
 }
 
-void writeLog(const fs::path& path, const std::vector<SessionTick>& log, const Eigen::Isometry3d& rMo) {
+// Writes every stride-th tick of the log as CSV.
+void writeLog(const fs::path& path, const std::vector<SessionTick>& log, const Eigen::Isometry3d& rMo,
+              size_t stride = 1) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path.string() + ": cannot write the log");
   out << "time_s";
@@ -139,7 +141,8 @@ void writeLog(const fs::path& path, const std::vector<SessionTick>& log, const E
     std::snprintf(buffer, sizeof buffer, ",%.6g", v);
     out << buffer;
   };
-  for (const SessionTick& t : log) {
+  for (size_t row = 0; row < log.size(); row += stride) {
+    const SessionTick& t = log[row];
     std::snprintf(buffer, sizeof buffer, "%.4f", t.time);
     out << buffer;
     for (const JointVector* v : {&t.q, &t.q_desired, &t.dq, &t.effort, &t.commanded_torque}) {
@@ -159,30 +162,31 @@ void writeLog(const fs::path& path, const std::vector<SessionTick>& log, const E
 // The gnuplot script of the four plots of the thesis's figures 22, 23, 24, 34.
 std::string plotScript(double band_low, double band_high) {
   std::ostringstream g;
-  g << "# Plots of a drawing's log.csv; run `gnuplot plots.gp` in this folder to redraw them.\n"
+  g << "# Plots of a drawing's log (plot_data.csv: every few ticks of log.csv); run `gnuplot plots.gp`\n"
+       "# in this folder to redraw them.\n"
        "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
        "set terminal pngcairo size 1400,1000 font 'sans,10'\n"
        "set output 'plot_joints.png'\nset multiplot layout 4,2 title 'Desired (dashed) and measured joint "
        "positions'\n"
        "names = 's0 s1 e0 e1 w0 w1 w2'\n"
        "do for [i=0:6] {\n  set title word(names, i+1)\n  set xlabel 'time (s)'\n  set ylabel 'rad'\n"
-       "  plot 'log.csv' using 1:(column(2+i)) with lines lw 1.5 title 'measured', "
+       "  plot 'plot_data.csv' using 1:(column(2+i)) with lines lw 1.5 title 'measured', "
        "'' using 1:(column(9+i)) with lines dt 2 lw 1.5 title 'desired'\n}\nunset multiplot\n"
        "set terminal pngcairo size 1200,500 font 'sans,10'\n"
        "set output 'plot_forces.png'\nset title 'End-point force in the sheet frame'\nset xlabel 'time (s)'\n"
        "set ylabel 'N'\n";
   g << "set object 1 rect from graph 0, first " << band_low << " to graph 1, first " << band_high
     << " fc rgb '#d8f0d8' fs solid 0.5 behind\n";
-  g << "plot 'log.csv' using 1:'force_x' with lines title 'x', '' using 1:'force_y' with lines title 'y', "
+  g << "plot 'plot_data.csv' using 1:'force_x' with lines title 'x', '' using 1:'force_y' with lines title 'y', "
        "'' using 1:'normal_force_n' with lines lw 2 title 'pressing (estimated)', "
        "'' using 1:'true_force_n' with lines lw 1 dt 3 title 'pressing (true, twin only)'\n"
        "unset object 1\n"
        "set output 'plot_height.png'\nset title 'Pen height above the estimated sheet and the force-adaptive "
        "offset'\n"
-       "set ylabel 'm'\nplot 'log.csv' using 1:'pen_height_m' with lines title 'pen tip height', "
+       "set ylabel 'm'\nplot 'plot_data.csv' using 1:'pen_height_m' with lines title 'pen tip height', "
        "'' using 1:'height_offset_m' with lines title 'height offset'\n"
        "set output 'plot_torques.png'\nset title 'Commanded joint torques'\nset ylabel 'N m'\n"
-       "plot for [i=0:6] 'log.csv' using 1:(column(30+i)) with lines title word(names, i+1)\n";
+       "plot for [i=0:6] 'plot_data.csv' using 1:(column(30+i)) with lines title word(names, i+1)\n";
   return g.str();
 }
 
@@ -273,6 +277,8 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
     writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
     writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
     writeLog(partial / "log.csv", result.log, result.sheet.rMo);
+    // The plots need no more points than they have pixels across.
+    writeLog(partial / "plot_data.csv", result.log, result.sheet.rMo, std::max<size_t>(1, result.log.size() / 1500));
     const double low = metrics["pen_force_band_n"][0].get<double>(),
                  high = metrics["pen_force_band_n"][1].get<double>();
     writeTextFileAtomically((partial / "plots.gp").string(), plotScript(low, high));

@@ -39,3 +39,48 @@ foreach(source IN LISTS test_sources)
   endif()
   gtest_discover_tests(${name} TEST_PREFIX "${topic}." DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Scenario regression: the thesis's drawings at fixed seeds, each run through
+# baxter-draw and held to the metric bounds in its scenario file (exit
+# status 2 when one is missed). Label "regression" marks the short ones,
+# "matrix" every scenario; `ctest -L regression` runs the first.
+if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
+  set(short_scenarios circle_fast_impedance smiley_impedance cross_torque circle_mark_impedance rectangle_fast_velocity)
+  file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/thesis/*.yaml)
+  list(APPEND scenario_files ${CMAKE_SOURCE_DIR}/scenarios/default.yaml)
+  foreach(file IN LISTS scenario_files)
+    if(NOT EXISTS ${file})
+      continue()
+    endif()
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME regression.${name}
+             COMMAND baxter-draw run ${file} --out ${CMAKE_BINARY_DIR}/regression/${name} --quiet)
+    set(labels matrix)
+    if(name IN_LIST short_scenarios OR name STREQUAL "default")
+      list(APPEND labels regression)
+    endif()
+    set_tests_properties(regression.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
+  endforeach()
+  # The command's refusals: exit status and one clear line.
+  function(baxter_expect name expected_exit expected_text)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;${ARGN}"
+                                  -DEXPECTED_EXIT=${expected_exit} "-DEXPECTED_TEXT=${expected_text}"
+                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS "regression;matrix" TIMEOUT 300)
+  endfunction()
+  set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scenarios)
+  set(out ${CMAKE_BINARY_DIR}/regression)
+  # A broken gain must make the best controller miss its bounds.
+  baxter_expect(regression.broken_gain_misses_the_bounds 2 "bound missed: (chamfer_mm|coverage)"
+                run ${fixtures}/broken_gain.yaml --out ${out}/broken_gain --quiet)
+  baxter_expect(run_errors.missing_scenario 1 "no such scenario file" run ${fixtures}/no_such.yaml --out ${out}/x)
+  baxter_expect(run_errors.missing_image 1 "no_such_drawing.png" run ${fixtures}/missing_image.yaml --out ${out}/x)
+  baxter_expect(run_errors.sheet_out_of_reach 1 "out of the right arm's reach"
+                run ${fixtures}/sheet_out_of_reach.yaml --out ${out}/unreachable --quiet)
+  baxter_expect(run_errors.dots_not_visible 1 "dots were not found"
+                run ${fixtures}/dots_not_visible.yaml --out ${out}/dark --quiet)
+  baxter_expect(run_errors.output_folder_not_writable 1 "cannot be written"
+                run ${CMAKE_SOURCE_DIR}/scenarios/thesis/cross_torque.yaml --out /proc/baxter-draw/out --quiet)
+  baxter_expect(run_errors.bad_field 1 "planning.max_speed: 'fast' is not a number"
+                run ${fixtures}/bad_field.yaml --out ${out}/x)
+endif()

@@ -189,3 +189,51 @@ TEST(VisionPose, ResidualIsSmallForExactIntrinsicsAndLargeForWrongOnes) {
 
 }  // namespace
 }  // namespace baxter
+
+#include "controller_factory.h"
+#include "haptic_sheet.h"
+
+namespace baxter {
+namespace {
+
+TEST(VisionPose, TouchingThreeDotsBringsTheHeightErrorBelow2mm) {
+  TwinConfig config;
+  config.perturbations.camera_offset_mm = Eigen::Vector3d(4.0, -3.0, 6.0);
+  config.perturbations.camera_rotation_deg = Eigen::Vector3d(1.5, -1.0, 0.8);
+  MujocoTwin twin{config};
+  const SheetEstimate visual = estimateSheetPose(twin, cameraChain(twin), config.scene.sheet);
+  const Eigen::Isometry3d truth = twin.trueSheetPose();
+  auto heightError = [&](const Eigen::Isometry3d& rMo) {
+    return std::abs(truth.linear().col(2).dot(rMo.translation() - truth.translation()));
+  };
+  const ArmChain pen = twin.scene().robot().armChain("base", "right_pen_tip");
+  ControllerConfig controller_config;
+  controller_config.type = ControllerType::kVelocity;
+  auto controller = makeController(controller_config, pen);
+  const std::array<Eigen::Vector3d, 4> dots = config.scene.sheet.dotCenters();
+  const std::array<Eigen::Vector3d, 3> believed = {visual.rMo * dots[0], visual.rMo * dots[1],
+                                                   visual.rMo * dots[3]};
+  RobotState state;
+  twin.read(state);
+  const TouchResult touch =
+      touchThreePoints(twin, *controller, pen, believed, visual.rMo, state.left.position);
+  const Eigen::Isometry3d refined = refineWithTouchedPlane(visual.rMo, touch.rMo);
+  const double normal_error =
+      std::acos(std::min(1.0, refined.linear().col(2).dot(truth.linear().col(2)))) * 180 / M_PI;
+  std::cout << "height error: visual " << heightError(visual.rMo) * 1000 << " mm, touched and refined "
+            << heightError(refined) * 1000 << " mm; normal error after touch " << normal_error << " deg\n";
+  EXPECT_GT(heightError(visual.rMo), 0.004);
+  EXPECT_LT(heightError(refined), 0.002);
+  EXPECT_LT(normal_error, 0.5);
+
+  // The thesis's reference: the three true dots touched (by hand there).
+  const std::array<Eigen::Vector3d, 3> true_dots = {truth * dots[0], truth * dots[1], truth * dots[3]};
+  const TouchResult reference =
+      touchThreePoints(twin, *controller, pen, true_dots, visual.rMo, state.left.position);
+  std::cout << "reference estimate: " << (reference.rMo.translation() - truth.translation()).norm() * 1000
+            << " mm from the truth\n";
+  EXPECT_LT((reference.rMo.translation() - truth.translation()).norm(), 0.002);
+}
+
+}  // namespace
+}  // namespace baxter

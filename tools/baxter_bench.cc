@@ -1,13 +1,17 @@
-// baxter-bench: measures the twin's speed and prints the figures.
+// baxter-bench: measures the twin's speed and the stroke planner's, and
+// prints the figures.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "mujoco_twin.h"
 #include "pose_solver.h"
+#include "stroke_extraction.h"
 #include "twin_scene.h"
 
 namespace {
@@ -149,6 +153,63 @@ TwinFigures measureTwin() {
   return {simulated / twin_seconds, twin_seconds / raw_seconds - 1.0, simulated, ink};
 }
 
+// A 640 x 480 line drawing, 3 px lines: a house with a door and a window,
+// a sun with rays, a tree, the ground, a wave and two crossing ellipses.
+cv::Mat benchmarkLineDrawing() {
+  cv::Mat image(480, 640, CV_8UC1, cv::Scalar(255));
+  const cv::Scalar ink(0);
+  const int t = 3;
+  cv::rectangle(image, {100, 200}, {300, 410}, ink, t);
+  cv::polylines(image, std::vector<cv::Point>{{90, 205}, {200, 110}, {310, 205}}, false, ink, t);
+  cv::rectangle(image, {180, 320}, {230, 410}, ink, t);
+  cv::rectangle(image, {125, 240}, {165, 280}, ink, t);
+  cv::line(image, {145, 240}, {145, 280}, ink, t);
+  cv::line(image, {125, 260}, {165, 260}, ink, t);
+  cv::circle(image, {500, 100}, 45, ink, t);
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4;
+    cv::line(image, {500 + static_cast<int>(60 * std::cos(a)), 100 + static_cast<int>(60 * std::sin(a))},
+             {500 + static_cast<int>(85 * std::cos(a)), 100 + static_cast<int>(85 * std::sin(a))}, ink, t);
+  }
+  cv::line(image, {430, 410}, {430, 320}, ink, t);
+  cv::line(image, {460, 410}, {460, 320}, ink, t);
+  cv::circle(image, {445, 270}, 55, ink, t);
+  cv::line(image, {20, 410}, {620, 410}, ink, t);
+  std::vector<cv::Point> wave;
+  for (int x = 20; x <= 620; x += 4)
+    wave.emplace_back(x, 450 + static_cast<int>(std::lround(12 * std::sin(x / 25.0))));
+  cv::polylines(image, wave, false, ink, t);
+  cv::ellipse(image, {330, 80}, {40, 25}, 0, 0, 360, ink, t);
+  cv::ellipse(image, {370, 80}, {40, 25}, 0, 0, 360, ink, t);
+  return image;
+}
+
+// Raster strokes of the benchmark drawing: the whole extraction and its
+// stages, each the median of several runs.
+nlohmann::json measureStrokeExtraction(int runs) {
+  const cv::Mat image = benchmarkLineDrawing();
+  std::vector<double> total, threshold, thinning, tracing;
+  size_t strokes = 0;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = Clock::now();
+    const baxter::RasterStrokes raster = baxter::extractStrokes(image, {}, "benchmark drawing");
+    total.push_back(secondsSince(start) * 1000.0);
+    threshold.push_back(raster.threshold_ms);
+    thinning.push_back(raster.thinning_ms);
+    tracing.push_back(raster.tracing_ms);
+    strokes = raster.strokes_px.size();
+  }
+  auto median = [](std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  return {{"stroke_extraction_ms", median(total)},
+          {"stroke_threshold_ms", median(threshold)},
+          {"stroke_thinning_ms", median(thinning)},
+          {"stroke_tracing_ms", median(tracing)},
+          {"stroke_count", strokes}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,8 +222,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", frames, "frames for the rendering figure")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
+    nlohmann::json figures = measureStrokeExtraction(7);
     baxter::TwinScene scene;
-    nlohmann::json figures;
     figures["mujoco_version"] = baxter::mujocoVersion();
     figures["timestep_s"] = scene.model()->opt.timestep;
     figures["mj_step_rtf"] = measureStepRealTimeFactor(scene, seconds);

@@ -1,12 +1,21 @@
-// baxter-draw: the program people run. Until the drawing session exists it
-// renders the scene: the left hand camera's picture of the sheet and an
-// overview of the robot at the table.
+// baxter-draw: the program people run. `camera` renders the scene (the
+// left hand camera's picture of the sheet and an overview of the robot at
+// the table); `strokes` plans a drawing: strokes from an image, an SVG or a
+// built-in shape, ordered and timed, with pictures to check them by.
 #include <CLI/CLI.hpp>
+#include <thread>
+
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include "draw_run.h"
 
+#include "shapes.h"
+#include "stroke_files.h"
+#include "stroke_plan.h"
+#include "text_file.h"
 #include "twin_scene.h"
 
 namespace {
@@ -35,6 +44,95 @@ int runCamera(const std::string& out_dir, const std::string& pose) {
   return 0;
 }
 
+// The strokes command's options as typed, millimetres and mm/s.
+struct StrokesOptions {
+  std::string input;
+  std::string out_dir = "out";
+  double mm_per_px = 0.0;
+  std::string size;
+  std::string centre = "0,0";
+  int threshold = 70;
+  std::string tracing = "graph";
+  std::string order = "auto";
+  std::string timing = "smooth";
+  double speed_mm_s = 50.0;
+  double acceleration_mm_s2 = 500.0;
+  double hover_mm = 50.0;
+  double corner_mm = 0.25;
+  double tolerance_mm = 0.05;
+  double spur_px = 0.0;
+};
+
+std::string millimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", metres * 1000.0);
+  return text;
+}
+
+baxter::StrokePlanConfig planConfig(const StrokesOptions& o) {
+  baxter::StrokePlanConfig config;
+  config.metres_per_pixel = o.mm_per_px / 1000.0;
+  if (!o.size.empty()) {
+    double width = 0, height = 0;
+    char extra = 0;
+    const int read = std::sscanf(o.size.c_str(), "%lfx%lf%c", &width, &height, &extra);
+    if (!(read == 1 || read == 2) || !(width > 0) || (read == 2 && !(height > 0))) {
+      throw std::runtime_error("--size " + o.size + ": give W or WxH in millimetres, e.g. --size 200x150");
+    }
+    config.fit_size = Eigen::Vector2d(width, read == 2 ? height : 0.0) / 1000.0;
+  }
+  double x = 0, y = 0;
+  char extra = 0;
+  if (std::sscanf(o.centre.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2) {
+    throw std::runtime_error("--center " + o.centre + ": give X,Y in millimetres, e.g. --center 0,-20");
+  }
+  config.centre = Eigen::Vector2d(x, y) / 1000.0;
+  config.extraction.threshold = o.threshold;
+  config.extraction.tracing =
+      o.tracing == "thesis" ? baxter::StrokeTracing::kThesisContours : baxter::StrokeTracing::kSkeletonGraph;
+  config.extraction.spur_length_px = o.spur_px;
+  config.ordering = o.order == "optimise" ? baxter::StrokeOrdering::kShortestTravel
+                    : o.order == "keep"   ? baxter::StrokeOrdering::kAsGiven
+                                          : baxter::StrokeOrdering::kAutomatic;
+  config.svg_tolerance = o.tolerance_mm / 1000.0;
+  config.timing.method =
+      o.timing == "thesis" ? baxter::TimingMethod::kThesisConstantSpeed : baxter::TimingMethod::kSpeedProfile;
+  config.timing.max_drawing_speed = o.speed_mm_s / 1000.0;
+  config.timing.max_acceleration = o.acceleration_mm_s2 / 1000.0;
+  config.timing.hover_height = o.hover_mm / 1000.0;
+  config.timing.landing_height = std::min(config.timing.landing_height, config.timing.hover_height);
+  config.timing.corner_deviation = o.corner_mm / 1000.0;
+  return config;
+}
+
+int runStrokes(const StrokesOptions& options) {
+  const baxter::StrokePlanConfig config = planConfig(options);
+  const baxter::StrokePlan plan = baxter::planStrokes(options.input, config);
+  std::error_code error;
+  std::filesystem::create_directories(options.out_dir, error);
+  if (error) {
+    throw std::runtime_error(options.out_dir + ": cannot create the output folder (" + error.message() + ")");
+  }
+  const std::string json_path = options.out_dir + "/strokes.json";
+  const std::string svg_path = options.out_dir + "/strokes.svg";
+  const std::string preview_path = options.out_dir + "/preview.png";
+  baxter::writeTextFileAtomically(json_path, baxter::strokesJson(plan.strokes));
+  baxter::writeTextFileAtomically(svg_path, baxter::strokesSvg(plan.strokes, config.sheet));
+  baxter::writeImageAtomically(preview_path, baxter::renderPreview(plan.trajectory, config.sheet));
+  for (const std::string& note : plan.notes) std::cout << "note: " << note << "\n";
+  std::cout << options.input << ": " << plan.strokes.size() << " strokes, pen down "
+            << millimetres(plan.figures.pen_down_length) << " mm, pen up "
+            << millimetres(plan.figures.pen_up_length) << " mm (travel between strokes "
+            << millimetres(plan.pen_up_travel) << " mm";
+  if (plan.reordered)
+    std::cout << ", " << millimetres(plan.pen_up_travel_as_given) << " mm in the input's order";
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", plan.figures.duration);
+  std::cout << "), drawing time " << seconds << " s\n"
+            << "wrote " << json_path << ", " << svg_path << ", " << preview_path << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,9 +143,119 @@ int main(int argc, char** argv) {
   std::string pose = "drawing_ready";
   camera->add_option("--out", out_dir, "output folder")->capture_default_str();
   camera->add_option("--pose", pose, "named pose of models/poses.yaml")->capture_default_str();
+
+  StrokesOptions so;
+  CLI::App* strokes = app.add_subcommand(
+      "strokes",
+      "Plan a drawing: strokes from an image, an SVG or a built-in shape, ordered and timed; writes\n"
+      "strokes.json and strokes.svg (sheet millimetres, drawing order) and preview.png (pen down blue,\n"
+      "pen up orange, stroke starts green). Sheet frame: origin at the drawing zone's centre, x right,\n"
+      "y down as read from the robot's side.");
+  strokes
+      ->add_option("INPUT", so.input,
+                   "an image file, an .svg file, or a built-in shape: " + baxter::shapeSpecHelp())
+      ->required();
+  auto* scale =
+      strokes->add_option("--mm-per-px", so.mm_per_px,
+                          "scale of an image (the thesis's r, image centre at --center); for an SVG, mm per "
+                          "CSS pixel");
+  auto* size = strokes->add_option("--size", so.size,
+                                   "W or WxH in mm: fit the drawing into this width (and height), centred at "
+                                   "--center; default: images 300x200, SVGs their own size");
+  scale->excludes(size);
+  size->excludes(scale);
+  strokes->add_option("--center", so.centre, "X,Y in mm on the sheet")->capture_default_str();
+  strokes->add_option("--out", so.out_dir, "output folder")->capture_default_str();
+  strokes->add_option("--threshold", so.threshold, "images: grey level at or below which a pixel is line")
+      ->capture_default_str();
+  strokes
+      ->add_option("--tracing", so.tracing,
+                   "images: graph (every line once, joined at junctions) or thesis (two-step contours)")
+      ->check(CLI::IsMember({"graph", "thesis"}))
+      ->capture_default_str();
+  strokes
+      ->add_option("--spur-px", so.spur_px,
+                   "images: drop free branches shorter than this (0: twice the line width)")
+      ->capture_default_str();
+  strokes
+      ->add_option(
+          "--order", so.order,
+          "auto (shortest travel for images and SVGs, the thesis's order for shapes), optimise or keep")
+      ->check(CLI::IsMember({"auto", "optimise", "keep"}))
+      ->capture_default_str();
+  strokes
+      ->add_option(
+          "--timing", so.timing,
+          "smooth (bounded acceleration, slower in corners) or thesis (one point per tick at full speed)")
+      ->check(CLI::IsMember({"smooth", "thesis"}))
+      ->capture_default_str();
+  strokes->add_option("--speed", so.speed_mm_s, "mm/s, the largest drawing speed")->capture_default_str();
+  strokes->add_option("--acceleration", so.acceleration_mm_s2, "mm/s^2, along the path and across corners")
+      ->capture_default_str();
+  strokes->add_option("--hover", so.hover_mm, "mm above the paper between strokes")->capture_default_str();
+  strokes->add_option("--corner", so.corner_mm, "mm, how far a rounded corner may cut inside")
+      ->capture_default_str();
+  strokes->add_option("--tolerance", so.tolerance_mm, "mm, SVG curves flattened within this")
+      ->capture_default_str();
+
+  baxter::RunOptions ro;
+  int seed = 0;
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Draw a scenario (the thesis's Algorithm 5) and write expected.png, planned.png, drawn.png, the\n"
+      "camera pictures, strokes.svg, log.csv, plots, metrics.json, scenario.yaml (the effective\n"
+      "scenario) and report.html into the output folder. Exit status 0 when the drawing is done and\n"
+      "meets the scenario's bounds, 2 when a bound is missed, 1 on an error.");
+  run->add_option("SCENARIO", ro.scenario_path, "scenario file (YAML)")->required();
+  run->add_option("--out", ro.out_dir, "output folder (default out/NAME)");
+  auto* seed_option = run->add_option("--seed", seed, "seed of the run, instead of the scenario's");
+  run->add_option("--backend", ro.backend, "sim (the MuJoCo twin) or ros (the robot)")
+      ->check(CLI::IsMember({"sim", "ros"}))
+      ->capture_default_str();
+  run->add_flag("--quiet", ro.quiet, "no progress line");
+
+  std::vector<std::string> compare_scenarios;
+  int compare_runs = 3;
+  int compare_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string compare_out;
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Run a matrix of scenarios, each several times with its own seed, in parallel processes, and\n"
+      "write compare.md and compare.csv (mean ± std, laid out like the thesis's Tables 4 and 5, its\n"
+      "published values beside them) and compare.html (the drawn pictures in a grid).");
+  compare->add_option("SCENARIO", compare_scenarios, "scenario files")->required();
+  compare->add_option("--runs", compare_runs, "runs per scenario")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  compare->add_option("--jobs", compare_jobs, "runs at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  compare->add_option("--out", compare_out, "output folder")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (camera->parsed()) return runCamera(out_dir, pose);
+    if (run->parsed()) {
+      if (*seed_option) ro.seed = seed;
+      if (ro.out_dir.empty()) ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
+      const baxter::RunOutcome outcome = baxter::runScenario(ro);
+      const auto& m = outcome.metrics;
+      std::cout << ro.out_dir << "/report.html: chamfer " << m.value("chamfer_mm", -1.0) << " mm, coverage "
+                << m.value("coverage", 0.0) << ", match " << m.value("match_expected_drawn", -1.0)
+                << ", force in band " << m.value("pen_force_in_band_fraction", 0.0) << ", "
+                << m.value("sim_time_s", 0.0) << " s robot time in " << m.value("wall_time_s", 0.0) << " s\n";
+      if (!m.value("completed", false)) {
+        std::cerr << "baxter-draw: " << m.value("stop_reason", std::string("stopped early")) << "\n";
+        return 1;
+      }
+      for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
+      return outcome.violations.empty() ? 0 : 2;
+    }
+    if (compare->parsed()) {
+      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+      return baxter::compareScenarios(compare_scenarios, compare_runs, compare_jobs, compare_out, self);
+    }
+    if (strokes->parsed()) return runStrokes(so);
   } catch (const std::exception& e) {
     std::cerr << "baxter-draw: " << e.what() << "\n";
     return 1;

@@ -1,0 +1,13 @@
+# The default drawing (tools/demo.sh draws it): the thesis's smiley, about
+# 20 cm, at 0.05 m/s, with the best of the four controllers.
+name: default
+description: the thesis's smiley with the operational-space impedance controller
+seed: 1
+input:
+  kind: shape
+  shape: smiley
+  size_mm: 200
+planning:
+  max_speed: 0.05
+controller:
+  type: impedance

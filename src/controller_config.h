@@ -1,0 +1,212 @@
+// Every gain of every drawing controller as plain data, with the thesis's
+// values by default where it gives them (METHOD.md §5), so that scenarios
+// can choose a controller and its gains by name without knowing the control
+// code.
+// Rates are per second; the thesis's per-cycle figures are restated for its
+// 2 ms cycle next to each of them.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace baxter {
+
+// Seven per-joint values, order s0 s1 e0 e1 w0 w1 w2.
+using JointGains = std::array<double, 7>;
+
+// The controllers a scenario can choose.
+enum class ControllerType {
+  kPosition,     // IK joint positions in Baxter's position mode (baseline)
+  kVelocity,     // the thesis's velocity controller with force-adaptive height (Algorithm 4)
+  kJointTorque,  // the thesis's joint-space torque controller (eq. 27)
+  kImpedance,    // operational-space impedance with a contact force loop (the thesis's future work)
+};
+
+// "position", "velocity", "torque" or "impedance", as scenarios write them.
+const char* controllerTypeName(ControllerType type);
+
+// The type a scenario names; throws std::invalid_argument naming the value
+// and the accepted names.
+ControllerType controllerTypeFromName(const std::string& name);
+
+// The differential inverse kinematics of METHOD.md eq. 23 and its additions.
+struct InverseKinematicsConfig {
+  double position_gain = 100.0;     // K_sp, 1/s
+  double orientation_gain = 100.0;  // K_nsp, 1/s
+  // False: eq. 23 as printed, the orientation step Jor'^+ K_nsp dx_or'
+  // projected into the position task's null space. True: the exact
+  // task-priority solution (Jor' N)^+ (K_nsp dx_or' - Jor' dq_position),
+  // which also cancels the tilt the position motion causes.
+  bool exact_orientation_priority = false;
+  // The thesis clamps each joint step at 0.001 rad per 2 ms cycle.
+  double max_joint_speed = 0.5;  // rad/s
+  // Damping of the pseudo-inverses far from singularities (the thesis's
+  // "small lambda"), in the units of J J^T (m^2 for the position rows).
+  double damping = 1e-4;
+  // Extra damping that grows as the smallest singular value of a task's
+  // Jacobian falls below singular_value_threshold (m or rad per rad).
+  double singular_damping = 0.01;
+  double singular_value_threshold = 0.04;
+  // rad: the desired joint positions never come closer to a joint limit.
+  double joint_limit_margin = 0.05;
+  // rad: inside this zone (measured from the margin) a null-space motion
+  // pushes the joint away from its limit, up to joint_limit_speed.
+  double joint_limit_zone = 0.3;
+  double joint_limit_speed = 0.2;  // rad/s
+  // The IK reports the target unreachable when its pen tip stays farther
+  // than unreachable_distance from the target for unreachable_time.
+  double unreachable_distance = 0.02;  // m
+  double unreachable_time = 0.3;       // s
+};
+
+// Checks every controller runs around its law.
+struct SafetyConfig {
+  double pen_force_limit = 20.0;  // N, pressing force that stops the drawing
+  // rad: a measured joint this close to a limit stops the drawing (the
+  // commands stay joint_limit_margin of the IK away from it).
+  double joint_limit_stop_margin = 0.01;
+  // rad/s: velocity commands are clamped here (and to the URDF's limits);
+  // in torque mode a joint moving faster is braked.
+  JointGains max_joint_speed{1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0};
+  double overspeed_braking = 20.0;  // N·m·s/rad per rad/s above max_joint_speed
+  // N·m/rad: in torque mode a joint inside the IK's joint-limit margin is
+  // pushed back by this stiffness.
+  double joint_limit_wall_stiffness = 100.0;
+};
+
+// How the pressing force is read from Baxter's endpoint wrench estimate.
+struct ForceEstimateConfig {
+  // s, first-order low-pass on the force (noise of the effort sensors).
+  double filter_time_constant = 0.01;
+  // Baxter's estimate carries the error of its gravity model (a few newtons):
+  // while the pen is up the estimate is taken as that bias and removed.
+  bool tare_while_pen_up = true;
+  double tare_time_constant = 0.2;  // s
+  // N: a pen-up estimate farther than this from the bias is taken for a
+  // touch (a sheet higher than believed), not for bias, and left out.
+  double tare_gate = 1.5;
+  // m/s: the tare runs only while the pen tip moves slower than this, so
+  // that what is left of the arm's own inertial torques is not taken for bias.
+  double tare_speed_max = 0.05;
+  // Baxter's estimate is static: it counts the arm's own inertial, Coriolis
+  // and joint damping torques as contact force. With this on they are
+  // removed with the URDF's dynamics (H ddq + C dq + damping dq).
+  bool compensate_arm_dynamics = true;
+};
+
+// The position-mode baseline.
+struct PositionControllerConfig {
+  // Baxter's set_speed_ratio for the drawing: the session sets it through
+  // RobotBackend::setPositionSpeedRatio before the first tick. At 1 the
+  // robot's own rate limit (ratio x 1.5 rad/s) stays above the IK's
+  // 0.5 rad/s, so the IK alone shapes the motion.
+  double speed_ratio = 1.0;
+};
+
+// Algorithm 4: the reference height follows the pressing force.
+struct ForceAdaptiveHeightConfig {
+  double contact_force_max = 5.0;   // N, above it the reference moves away from the sheet
+  double contact_force_min = 3.5;   // N, below it the reference moves into the sheet
+  double height_offset_max = 0.10;  // m, largest shift from the planned height (dz_max)
+  // m/s per N: the thesis's k = 3e-5 m/N per 2 ms cycle.
+  double height_speed_per_newton = 0.015;
+  // N: the band is narrowed by this on each side for the estimated force, so
+  // that the true force stays inside [min, max] while the estimate is off by
+  // less. Algorithm 4 as printed has 0; the force then settles at the band's
+  // edge it entered by (the upper one after the landing), where any estimate
+  // error puts it outside.
+  double force_estimate_margin = 0.5;
+  // Keep the height found on one stroke for the next ones (and the pen-up
+  // moves between them), so that later strokes start on the paper.
+  bool keep_offset_between_strokes = true;
+};
+
+// The thesis's joint-space torque controller, eq. 27.
+struct JointTorqueConfig {
+  // N·m/rad. The thesis prints Kp = diag(98, 42, 42, 3?, 168, 112, 56) with
+  // the e1 value garbled; 42 is used: the text calls only s1 soft, e1 has the
+  // same Kv as e0 (28), and every other Kp is a multiple of 14.
+  JointGains stiffness{98, 42, 42, 42, 168, 112, 56};
+  JointGains damping{8, 14, 28, 28, 105, 91, 28};  // N·m·s/rad
+  // N pushing the pen into the paper while drawing (the thesis's Fz = -4 N,
+  // whose sheet z points out of the paper).
+  double pen_push_force = 4.0;
+  double torque_limit = 5.0;  // N·m, every joint
+  // s, first-order low-pass on the finite-difference joint velocities (the
+  // thesis mentions filters of unknown characteristics on them).
+  double velocity_filter_time_constant = 0.0;
+  // Baxter adds its own gravity compensation in torque mode: G(q) is then
+  // not added again. False when the session suppresses it.
+  bool robot_compensates_gravity = true;
+};
+
+// Operational-space impedance: stiff in the sheet plane, soft along the
+// normal with a contact force set-point, posture in the null space.
+struct ImpedanceConfig {
+  double plane_stiffness = 2000.0;          // N/m, along the sheet's x and y
+  double normal_stiffness_pen_up = 2000.0;  // N/m, along the normal while the pen is up
+  double normal_stiffness = 300.0;          // N/m, along the normal while drawing
+  // Damping ratios, each from the inertia of its own direction. The plane's
+  // is above 1 so that the pen does not stick and slip on the paper.
+  double damping_ratio = 1.5;
+  double normal_damping_ratio = 3.0;  // while drawing: a well damped landing and contact
+  double tilt_stiffness = 20.0;       // N·m/rad, pen axis tilt from the sheet normal
+  double tilt_damping_ratio = 1.0;
+  double contact_force = 4.0;  // N, pressing force set-point
+  // Proportional force feedback, N per N of force error. Off: it acts on an
+  // estimate that lags the contact by tens of milliseconds and makes the
+  // landing ring; the set-point and the integral do the work.
+  double force_gain = 0.0;
+  // Integral force feedback: in contact the normal equilibrium moves into
+  // the paper at this speed per newton missing (m/s per N); with the soft
+  // normal stiffness that is an integral gain of normal_stiffness times it.
+  double force_integral_speed = 0.06;
+  // m: the equilibrium stays this close to the pen (anti-windup).
+  double equilibrium_lead_max = 0.01;
+  // m/s: before the pen touches, the equilibrium moves into the paper at
+  // this speed (the search for a sheet lower than believed).
+  double landing_speed = 0.03;
+  // N: the pen counts as touching above the first, no longer below the second.
+  double contact_detection_force = 1.0;
+  double contact_release_force = 0.3;
+  double height_offset_max = 0.10;  // m, largest shift from the planned height
+  bool keep_offset_between_strokes = true;
+  // s over which the normal stiffness and the force set-point change when the
+  // pen goes down or up.
+  double transition_time = 0.05;
+  // Null-space posture toward the IK's joint positions.
+  JointGains posture_stiffness{30, 30, 15, 15, 4, 4, 2};  // N·m/rad
+  JointGains posture_damping{6, 6, 3, 3, 0.6, 0.6, 0.3};  // N·m·s/rad
+  JointGains torque_limit{20, 20, 15, 15, 6, 6, 4};       // N·m
+  // Each direction's force is turned into the acceleration it asks for and
+  // back through the whole task inertia, so that a move along the paper
+  // does not push or pull the pen along the normal (the arm's inertia
+  // couples them: about 0.2 kg between base x and z in the drawing pose).
+  bool decouple_directions = true;
+  // Feedback of the measured spring torques (per N·m of shortfall): the
+  // torque that reaches each link is closed on what was asked plus the
+  // URDF's G(q), which overcomes the gears' dry friction (torque mode
+  // otherwise subtracts it from the command) and Baxter's gravity model
+  // error. Set it to 0 where the robot's own torque loop already does this;
+  // on the real arm the s1 support spring carries weight outside the series
+  // spring, which this loop would fight until it is modelled.
+  double effort_feedback_gain = 2.0;
+  // Adds C(q, dq) dq from the URDF (the thesis neglected it).
+  bool compensate_coriolis = true;
+  bool robot_compensates_gravity = true;  // as JointTorqueConfig
+};
+
+// One controller with all its gains: what a scenario's "controller" entry
+// becomes.
+struct ControllerConfig {
+  ControllerType type = ControllerType::kVelocity;
+  InverseKinematicsConfig ik;
+  SafetyConfig safety;
+  ForceEstimateConfig force;
+  PositionControllerConfig position;
+  ForceAdaptiveHeightConfig velocity;
+  JointTorqueConfig joint_torque;
+  ImpedanceConfig impedance;
+};
+
+}  // namespace baxter

@@ -1,0 +1,254 @@
+// The drawing controllers in the twin: each follows a line in the air; the
+// force-adaptive velocity controller finds a sheet lower than believed and
+// keeps the true pen force in its band; the safety checks stop on a pen
+// force above the limit, a non-finite value, a joint at its limit and an
+// unreachable target; an update allocates nothing and takes microseconds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <new>
+
+#include "control_support.h"
+#include "joint_poses.h"
+#include "model_files.h"
+#include "mujoco_twin.h"
+#include "velocity_force_controller.h"
+
+// Counts every heap allocation of this test binary, so that the tests can
+// check that a control tick makes none.
+void* operator new(std::size_t size) {
+  ++baxter::test::allocation_count;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace baxter {
+namespace {
+
+using test::configFor;
+using test::expectSafeRun;
+using test::followLineInTheAir;
+using test::kNominalSheet;
+using test::LineFigures;
+
+TEST(Control, PositionControllerFollowsALineInTheAir) {
+  test::ControlRig rig(TwinConfig{}, configFor(ControllerType::kPosition), kNominalSheet);
+  const LineFigures f = followLineInTheAir(rig);
+  expectSafeRun(rig);
+  // Baxter's joint controllers lag their reference by about 55 ms on the
+  // series springs (2.8 mm at 0.05 m/s); the lag is along the line, so the
+  // pen stays within a millimetre of it and settles on the end point.
+  EXPECT_LT(f.worst_tracking, 0.005);
+  EXPECT_LT(f.worst_path, 0.0015);
+  EXPECT_LT(f.final_error, 0.0005);
+}
+
+TEST(Control, VelocityControllerFollowsALineInTheAir) {
+  test::ControlRig rig(TwinConfig{}, configFor(ControllerType::kVelocity), kNominalSheet);
+  const LineFigures f = followLineInTheAir(rig);
+  expectSafeRun(rig);
+  // The same joint controllers integrate the IK's velocities: as position.
+  EXPECT_LT(f.worst_tracking, 0.005);
+  EXPECT_LT(f.worst_path, 0.0015);
+  EXPECT_LT(f.final_error, 0.0005);
+}
+
+TEST(Control, JointTorqueControllerFollowsALineInTheAirWithTheThesisGains) {
+  test::ControlRig rig(TwinConfig{}, configFor(ControllerType::kJointTorque), kNominalSheet);
+  const LineFigures f = followLineInTheAir(rig);
+  expectSafeRun(rig);
+  // The thesis's Kp of 42 N·m/rad on s1, e0 and e1 against the gears' dry
+  // friction (1 to 2 N·m) and Baxter's 4 % gravity model error leave
+  // 0.02-0.05 rad per joint, i.e. centimetres at the pen: its lines end
+  // short, as the thesis saw. The wrist's Kv of 105 and 91 N·m·s/rad ring
+  // against the 250 N·m/rad wrist springs at about 25 Hz in this twin, up to
+  // the 5 N·m clamp.
+  EXPECT_LT(f.worst_tracking, 0.040);
+  EXPECT_LT(f.worst_path, 0.015);
+  EXPECT_LT(f.final_error, 0.025);
+}
+
+using test::drawTwoStrokesOnALowSheet;
+
+TEST(Control, VelocityControllerFindsALowSheetAndKeepsTheTrueForceInItsBand) {
+  const ForceAdaptiveHeightConfig band;
+  const std::vector<test::StrokeForce> strokes =
+      drawTwoStrokesOnALowSheet(ControllerType::kVelocity, band.contact_force_min, band.contact_force_max);
+  ASSERT_EQ(strokes.size(), 2u);
+  int ticks = 0, in_band = 0;
+  for (const test::StrokeForce& s : strokes) {
+    EXPECT_GT(s.ticks, 0) << "stroke " << s.stroke + 1 << " never touched the paper";
+    EXPECT_LT(s.max_force, 10.0);
+    ticks += s.ticks;
+    in_band += s.in_band;
+  }
+  // The first stroke starts 3 cm above the paper: Algorithm 4 brings the pen
+  // down at k F_min (about 6 cm/s) and the landing costs a few tenths of a
+  // second out of the band; the second starts on the paper, at the height
+  // the first one found.
+  EXPECT_GT(strokes[0].first_contact_delay, 0.3);
+  EXPECT_LT(strokes[0].first_contact_delay, 1.0);
+  EXPECT_LT(strokes[1].first_contact_delay, 0.05);
+  EXPECT_GE(static_cast<double>(in_band) / ticks, 0.9);
+}
+
+TEST(Control, PenForceAboveTheLimitStopsTheDrawing) {
+  // The position controller asked to draw 3 cm inside the paper presses
+  // harder and harder: the guard stops it at the limit.
+  test::ControlRig rig(TwinConfig{}, configFor(ControllerType::kPosition), kNominalSheet);
+  const Eigen::Vector3d a(0.0, 0.0, -0.01), deep(0.0, 0.0, 0.03);
+  rig.placePen(a);
+  std::vector<PenSample> samples;
+  test::appendLine(samples, a, deep, 0.02, true);
+  const ControlStatus status = rig.run(samples);
+  const test::ControlTick& last = rig.log().back();
+  std::cout << "stopped with " << statusName(status) << " at an estimated " << last.estimated_force
+            << " N, true force " << last.true_force << " N\n";
+  EXPECT_EQ(status, ControlStatus::kPenForceLimit);
+  EXPECT_GT(last.estimated_force, SafetyConfig{}.pen_force_limit);
+  EXPECT_LT(last.true_force, 30.0);
+  EXPECT_EQ(last.mode, CommandMode::kPosition) << "the safe stop holds in position mode";
+}
+
+// One synthetic tick of a controller just reset in the drawing-ready pose,
+// the arm still and nothing touching: the guard's checks need no physics.
+class GuardTest : public ::testing::TestWithParam<ControllerType> {
+ protected:
+  void SetUp() override {
+    chain_ = RobotModel::fromUrdfFile(defaultUrdfPath()).armChain("base", "right_pen_tip");
+    input_.state.right.position = JointPoses::load(defaultPosesPath()).get("drawing_ready").right;
+    input_.state.right.effort = chain_.gravityTorques(input_.state.right.position);
+    input_.state.endpoint.pose = chain_.tipPose(input_.state.right.position);
+    controller_ = makeController(configFor(GetParam()), chain_);
+    controller_->reset(input_.state);
+    input_.rMo = kNominalSheet;
+    input_.target.position = input_.state.endpoint.pose.translation();
+    input_.target.axis = kNominalSheet.linear().col(2);
+  }
+  ArmChain chain_;
+  std::unique_ptr<DrawingController> controller_;
+  ControlInput input_;
+  ControlOutput output_;
+};
+
+TEST_P(GuardTest, ANonFiniteValueIsASafeStopHoldingTheLastPosition) {
+  const JointVector last = input_.state.right.position;
+  controller_->update(input_, output_);
+  ASSERT_EQ(output_.status, ControlStatus::kOk);
+  ControlInput bad = input_;
+  bad.state.right.velocity[3] = std::nan("");
+  controller_->update(bad, output_);
+  EXPECT_EQ(output_.status, ControlStatus::kNonFiniteValue);
+  EXPECT_EQ(output_.command.mode, CommandMode::kPosition);
+  EXPECT_TRUE(output_.command.values.isApprox(last));
+  bad = input_;
+  bad.target.position.x() = std::numeric_limits<double>::infinity();
+  controller_->update(bad, output_);
+  EXPECT_EQ(output_.status, ControlStatus::kNonFiniteValue);
+  EXPECT_TRUE(output_.command.values.allFinite());
+}
+
+TEST_P(GuardTest, AJointAtItsLimitIsASafeStop) {
+  ControlInput at_limit = input_;
+  at_limit.state.right.position[3] = chain_.lowerLimits()[3] + 0.005;  // e1, inside the stop margin
+  controller_->update(at_limit, output_);
+  EXPECT_EQ(output_.status, ControlStatus::kJointLimit);
+  EXPECT_EQ(output_.command.mode, CommandMode::kPosition);
+}
+
+TEST_P(GuardTest, APressingForceAboveTheLimitIsASafeStop) {
+  // The paper pushing the pen back out with 25 N (the estimate is the force
+  // on the pen, base frame: up, against the sheet's z).
+  ControlInput pressed = input_;
+  pressed.state.endpoint.wrench.head<3>() += -25.0 * kNominalSheet.linear().col(2);
+  ControlStatus status = ControlStatus::kOk;
+  for (int t = 0; t < 20 && status == ControlStatus::kOk; ++t) {
+    controller_->update(pressed, output_);
+    status = output_.status;
+  }
+  EXPECT_EQ(status, ControlStatus::kPenForceLimit);
+}
+
+TEST_P(GuardTest, AnUnreachableTargetIsReportedWithBoundedCommands) {
+  ControlInput far = input_;
+  far.target.position += Eigen::Vector3d(1.5, 0.0, 0.0);
+  const SafetyConfig safety;
+  ControlStatus status = ControlStatus::kOk;
+  int ticks = 0;
+  for (; ticks < 500 && status == ControlStatus::kOk; ++ticks) {
+    controller_->update(far, output_);
+    status = output_.status;
+    if (status != ControlStatus::kOk) break;
+    if (output_.command.mode == CommandMode::kVelocity) {
+      for (int i = 0; i < kArmJoints; ++i)
+        ASSERT_LE(std::abs(output_.command.values[i]), safety.max_joint_speed[i]);
+    }
+    if (output_.command.mode == CommandMode::kTorque) {
+      ASSERT_TRUE((output_.command.values.cwiseAbs().array() <= chain_.effortLimits().array()).all());
+    }
+  }
+  EXPECT_EQ(status, ControlStatus::kUnreachable);
+  EXPECT_LT(ticks * 0.002, 0.5) << "reported within half a second";
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryController, GuardTest,
+                         ::testing::Values(ControllerType::kPosition, ControllerType::kVelocity,
+                                           ControllerType::kJointTorque, ControllerType::kImpedance),
+                         [](const ::testing::TestParamInfo<ControllerType>& info) {
+                           return std::string(controllerTypeName(info.param));
+                         });
+
+TEST(Control, AnUpdateAllocatesNothingAndTakesMicroseconds) {
+  for (const ControllerType type : {ControllerType::kPosition, ControllerType::kVelocity,
+                                    ControllerType::kJointTorque, ControllerType::kImpedance}) {
+    test::ControlRig rig(TwinConfig{}, configFor(type), kNominalSheet);
+    const Eigen::Vector3d a(-0.02, 0.0, -0.04), b(0.02, 0.0, -0.04);
+    rig.placePen(a, 0.8);
+    std::vector<PenSample> samples;
+    test::appendLine(samples, a, b, 0.05, false);
+    rig.run(samples);
+    std::cout << rig.controller().name() << " controller: " << rig.meanUpdateMicroseconds()
+              << " µs per update on average, " << rig.allocationsInUpdate() << " allocations in "
+              << rig.log().size() << " updates\n";
+    EXPECT_EQ(rig.allocationsInUpdate(), 0) << controllerTypeName(type);
+    // The benchmark's budget for the slowest controller including its IK.
+    EXPECT_LT(rig.meanUpdateMicroseconds(), 50.0) << controllerTypeName(type);
+  }
+}
+
+TEST(Control, TheFactoryBuildsEachControllerByItsScenarioName) {
+  const ArmChain chain = RobotModel::fromUrdfFile(defaultUrdfPath()).armChain("base", "right_pen_tip");
+  for (const char* name : {"position", "velocity", "torque", "impedance"}) {
+    ControllerConfig config;
+    config.type = controllerTypeFromName(name);
+    EXPECT_STREQ(controllerTypeName(config.type), name);
+    EXPECT_EQ(makeController(config, chain)->name(), name);
+  }
+  try {
+    controllerTypeFromName("admittance");
+    FAIL() << "no error for an unknown controller";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("admittance"), std::string::npos) << e.what();
+  }
+  EXPECT_STREQ(statusName(ControlStatus::kPenForceLimit), "pen_force_limit");
+}
+
+TEST(Control, AlgorithmFourMovesTheHeightOutsideTheBandOnly) {
+  ForceAdaptiveHeightConfig c;
+  c.force_estimate_margin = 0.0;
+  const double period = 0.002, k = 3e-5;  // the thesis's k, m/N per 2 ms cycle
+  EXPECT_NEAR(adaptHeightOffset(0.0, 0.0, c, false, period), k * 3.5, 1e-12);
+  EXPECT_NEAR(adaptHeightOffset(0.0, 7.0, c, false, period), -k * 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(adaptHeightOffset(0.01, 4.0, c, false, period), 0.01);
+  EXPECT_DOUBLE_EQ(adaptHeightOffset(0.01, 0.0, c, true, period), 0.01) << "pen up: never towards the paper";
+  EXPECT_DOUBLE_EQ(adaptHeightOffset(0.1, 0.0, c, false, period), 0.1) << "dz_max";
+  c.force_estimate_margin = 0.5;
+  EXPECT_NEAR(adaptHeightOffset(0.0, 3.8, c, false, period), k * 0.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace baxter

@@ -1,0 +1,540 @@
+// Strokes: from raster images (thinning, the skeleton graph, the thesis's
+// contours), the built-in shapes, their order, the files the planner writes
+// and the `baxter-draw strokes` command's answers to bad input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "shapes.h"
+#include "stroke_extraction.h"
+#include "stroke_files.h"
+#include "stroke_order.h"
+#include "text_file.h"
+
+namespace baxter {
+namespace {
+
+double pixelLength(const std::vector<Eigen::Vector2d>& path) {
+  double length = 0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+double totalPixelLength(const RasterStrokes& raster) {
+  double length = 0;
+  for (const auto& path : raster.strokes_px) length += pixelLength(path);
+  return length;
+}
+
+double nearestVertexDistance(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& point) {
+  double best = 1e300;
+  for (const Eigen::Vector2d& p : path) best = std::min(best, (p - point).norm());
+  return best;
+}
+
+cv::Mat whitePage(int width = 640, int height = 480) {
+  return cv::Mat(height, width, CV_8UC1, cv::Scalar(255));
+}
+
+// A scratch folder of its own for each test.
+std::string scratchFolder(const std::string& name) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("baxter_strokes_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+TEST(StrokeExtraction, RectangleImageGivesOneClosedStrokeWithItsFourCorners) {
+  const std::vector<Eigen::Vector2d> corners{{50, 60}, {350, 60}, {350, 240}, {50, 240}};
+  for (const int thickness : {1, 3, 5, 9}) {
+    SCOPED_TRACE("line thickness " + std::to_string(thickness) + " px");
+    cv::Mat image = whitePage(400, 300);
+    cv::rectangle(image, cv::Point(50, 60), cv::Point(350, 240), cv::Scalar(0), thickness);
+    const RasterStrokes raster = extractStrokes(image, {}, "rectangle");
+    ASSERT_EQ(raster.strokes_px.size(), 1u);
+    const auto& stroke = raster.strokes_px.front();
+    EXPECT_EQ(stroke.front(), stroke.back()) << "closed";
+    EXPECT_EQ(stroke.size(), 5u) << "four corners and the closing point";
+    for (const Eigen::Vector2d& corner : corners) EXPECT_LE(nearestVertexDistance(stroke, corner), 1.0);
+    // The thesis's convention for closed strokes: from the upper-left
+    // corner, clockwise as seen (right along the top first).
+    EXPECT_LE((stroke.front() - corners[0]).norm(), 1.0);
+    EXPECT_GT(stroke[1].x() - stroke[0].x(), 200.0);
+    EXPECT_NEAR(pixelLength(stroke), 2 * (300 + 180), 4.0);
+  }
+}
+
+// Crossings, T-junctions and a board: 1974 px of centre line.
+cv::Mat junctionDrawing(double& centre_line_length) {
+  cv::Mat image = whitePage();
+  const int t = 3;
+  cv::line(image, {40, 80}, {280, 80}, 0, t);  // a crossing
+  cv::line(image, {160, 20}, {160, 200}, 0, t);
+  cv::line(image, {340, 40}, {600, 40}, 0, t);  // a T
+  cv::line(image, {470, 40}, {470, 200}, 0, t);
+  cv::line(image, {40, 260}, {260, 460}, 0, t);  // an X
+  cv::line(image, {40, 460}, {260, 260}, 0, t);
+  for (int k = 0; k < 2; ++k) {  // a board: four crossings
+    cv::line(image, {380 + 80 * k, 250}, {380 + 80 * k, 470}, 0, t);
+    cv::line(image, {330, 300 + 80 * k}, {610, 300 + 80 * k}, 0, t);
+  }
+  centre_line_length = 240 + 180 + 260 + 160 + 2 * std::hypot(220.0, 200.0) + 2 * 220 + 2 * 280;
+  return image;
+}
+
+TEST(StrokeExtraction, JunctionsAndCrossingsDrawEveryLineOnce) {
+  double truth = 0;
+  const cv::Mat image = junctionDrawing(truth);
+  const RasterStrokes raster = extractStrokes(image, {}, "junctions");
+  EXPECT_NEAR(totalPixelLength(raster), truth, 0.03 * truth);
+  // Pieces meeting at a crossing continue straight across it: each of the
+  // ten drawn lines is one stroke.
+  EXPECT_EQ(raster.strokes_px.size(), 10u);
+  bool bar_whole = false;
+  for (const auto& stroke : raster.strokes_px) {
+    const Eigen::Vector2d a = stroke.front(), b = stroke.back();
+    if (nearestVertexDistance({a, b}, {340, 40}) <= 3 && nearestVertexDistance({a, b}, {600, 40}) <= 3)
+      bar_whole = true;
+  }
+  EXPECT_TRUE(bar_whole) << "the bar of the T is one stroke, the stem another";
+}
+
+TEST(StrokeExtraction, ThesisContoursDrawOpenLinesThereAndBack) {
+  // The known behaviour of findContours on a one-pixel skeleton (OpenCV
+  // issue 23193) that the default tracing avoids.
+  double truth = 0;
+  const cv::Mat image = junctionDrawing(truth);
+  StrokeExtractionConfig config;
+  config.tracing = StrokeTracing::kThesisContours;
+  const RasterStrokes raster = extractStrokes(image, config, "junctions");
+  EXPECT_GT(totalPixelLength(raster), 1.8 * truth);
+}
+
+TEST(StrokeExtraction, OpenLineIsOneStrokeNotALoop) {
+  cv::Mat image = whitePage(400, 300);
+  const std::vector<cv::Point> zigzag{{40, 250}, {120, 60}, {200, 250}, {280, 60}, {360, 250}};
+  cv::polylines(image, zigzag, false, cv::Scalar(0), 4);
+  double truth = 0;
+  for (size_t i = 1; i < zigzag.size(); ++i) truth += cv::norm(zigzag[i] - zigzag[i - 1]);
+  for (const StrokeTracing tracing : {StrokeTracing::kSkeletonGraph}) {
+    StrokeExtractionConfig config;
+    config.tracing = tracing;
+    const RasterStrokes raster = extractStrokes(image, config, "zigzag");
+    ASSERT_EQ(raster.strokes_px.size(), 1u);
+    const auto& stroke = raster.strokes_px.front();
+    EXPECT_GT((stroke.front() - stroke.back()).norm(), 300.0) << "not a loop";
+    EXPECT_NEAR(pixelLength(stroke), truth, 0.03 * truth);
+    EXPECT_LE(nearestVertexDistance({stroke.front()}, {40, 250}), 4.0);
+    EXPECT_LE(nearestVertexDistance({stroke.back()}, {360, 250}), 4.0);
+    // The sharp tops of the zigzag stay vertices, where the centre lines meet.
+    EXPECT_LE(nearestVertexDistance(stroke, {120, 60}), 1.5);
+    EXPECT_LE(nearestVertexDistance(stroke, {280, 60}), 1.5);
+  }
+}
+
+TEST(StrokeExtraction, CirclesStayRound) {
+  for (const auto& [radius, thickness] : std::vector<std::pair<int, int>>{{45, 3}, {100, 5}, {30, 1}}) {
+    SCOPED_TRACE("radius " + std::to_string(radius) + " px, thickness " + std::to_string(thickness));
+    cv::Mat image = whitePage(300, 300);
+    cv::circle(image, {150, 150}, radius, 0, thickness);
+    const RasterStrokes raster = extractStrokes(image, {}, "circle");
+    ASSERT_EQ(raster.strokes_px.size(), 1u);
+    const auto& stroke = raster.strokes_px.front();
+    EXPECT_EQ(stroke.front(), stroke.back());
+    double worst = 0;
+    for (const Eigen::Vector2d& p : stroke) {
+      worst = std::max(worst, std::abs((p - Eigen::Vector2d(150, 150)).norm() - radius));
+    }
+    EXPECT_LE(worst, 1.0);
+    // Chords within half a pixel of a small circle fall short of its length.
+    EXPECT_NEAR(pixelLength(stroke), 2 * M_PI * radius, 0.025 * 2 * M_PI * radius);
+  }
+}
+
+TEST(StrokeExtraction, CurvesCrossingStayCurves) {
+  // Two ellipses crossing twice: four arcs between two junctions, each
+  // drawn once; the tight ends of the ellipses stay round.
+  cv::Mat image = whitePage(300, 160);
+  cv::ellipse(image, {130, 80}, {40, 25}, 0, 0, 360, 0, 3);
+  cv::ellipse(image, {170, 80}, {40, 25}, 0, 0, 360, 0, 3);
+  const RasterStrokes raster = extractStrokes(image, {}, "ellipses");
+  auto offEllipse = [](const Eigen::Vector2d& p, double cx) {
+    // Distance from the nearer ellipse, sampled finely.
+    double best = 1e300;
+    for (int i = 0; i < 3600; ++i) {
+      const double a = i * M_PI / 1800;
+      best = std::min(best, (p - Eigen::Vector2d(cx + 40 * std::cos(a), 80 + 25 * std::sin(a))).norm());
+    }
+    return best;
+  };
+  double worst = 0;
+  for (const auto& stroke : raster.strokes_px) {
+    for (const Eigen::Vector2d& p : stroke)
+      worst = std::max(worst, std::min(offEllipse(p, 130), offEllipse(p, 170)));
+  }
+  EXPECT_LE(worst, 1.5);
+  EXPECT_LE(raster.strokes_px.size(), 3u);
+  const double truth = 2 * M_PI * (3 * (40 + 25) - std::sqrt((3 * 40 + 25) * (40 + 3 * 25.0)));  // Ramanujan
+  EXPECT_NEAR(totalPixelLength(raster), truth, 0.03 * truth);
+}
+
+TEST(StrokeExtraction, ThinningSpursAreDropped) {
+  // A thick L: the medial axis has a branch into the outer corner; and a
+  // tick too short to be a line of its own.
+  cv::Mat image = whitePage(400, 300);
+  cv::line(image, {60, 50}, {60, 250}, 0, 15);
+  cv::line(image, {60, 250}, {340, 250}, 0, 15);
+  cv::line(image, {200, 250}, {200, 244}, 0, 15);
+  const RasterStrokes raster = extractStrokes(image, {}, "thick L");
+  ASSERT_EQ(raster.strokes_px.size(), 1u);
+  EXPECT_LE(nearestVertexDistance(raster.strokes_px.front(), {60, 250}), 1.5) << "the corner";
+  EXPECT_GT(raster.line_width_px, 13.0);
+  EXPECT_LT(raster.line_width_px, 18.0);
+}
+
+TEST(StrokeExtraction, ColourAndTransparentImages) {
+  cv::Mat colour(200, 300, CV_8UC4, cv::Scalar(0, 0, 0, 0));  // black but fully transparent
+  cv::line(colour, {20, 100}, {280, 100}, cv::Scalar(40, 0, 0, 255), 3);
+  const RasterStrokes raster = extractStrokes(colour, {}, "transparent");
+  ASSERT_EQ(raster.strokes_px.size(), 1u) << "transparent pixels are white paper";
+  EXPECT_NEAR(pixelLength(raster.strokes_px.front()), 260, 5);
+}
+
+TEST(StrokeExtraction, PixelsToSheetFollowEquationTen) {
+  RasterStrokes raster;
+  raster.image_size = cv::Size(201, 101);
+  raster.strokes_px = {{{100, 50}, {200, 100}}};
+  const std::vector<Stroke> strokes = pixelStrokesToSheet(raster, 0.0005, {0.01, -0.02});
+  ASSERT_EQ(strokes.size(), 1u);
+  EXPECT_NEAR((strokes[0].points[0] - Eigen::Vector2d(0.01, -0.02)).norm(), 0, 1e-12) << "image centre";
+  EXPECT_NEAR((strokes[0].points[1] - Eigen::Vector2d(0.01 + 0.05, -0.02 + 0.025)).norm(), 0, 1e-12);
+}
+
+TEST(StrokeExtraction, FitIntoASizeKeepsTheAspect) {
+  const std::vector<Stroke> strokes{{{{0, 0}, {4, 0}, {4, 1}}}};
+  const std::vector<Stroke> fitted = fitStrokes(strokes, {0.2, 0.1}, {0.03, 0.04});
+  const StrokeBounds bounds = strokeBounds(fitted);
+  EXPECT_NEAR(bounds.size().x(), 0.2, 1e-12);
+  EXPECT_NEAR(bounds.size().y(), 0.05, 1e-12);
+  EXPECT_NEAR((bounds.centre() - Eigen::Vector2d(0.03, 0.04)).norm(), 0, 1e-12);
+  const std::vector<Stroke> tall = fitStrokes(strokes, {0.2, 0.02}, {0, 0});
+  EXPECT_NEAR(strokeBounds(tall).size().y(), 0.02, 1e-12);
+}
+
+TEST(StrokeExtraction, BadImagesSayWhatIsWrong) {
+  auto message = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([] { extractStrokes(cv::Mat(), {}, "blank.png"); }).find("blank.png: the image is empty"),
+            std::string::npos);
+  EXPECT_NE(message([] {
+              extractStrokes(whitePage(), {}, "white.png");
+            }).find("white.png: no pixel is darker than the threshold 70"),
+            std::string::npos);
+  const std::string folder = scratchFolder("bad_images");
+  const std::string text = folder + "/notes.png", empty = folder + "/empty.png";
+  writeTextFileAtomically(text, "not a picture at all\n");
+  writeTextFileAtomically(empty, "");
+  EXPECT_NE(message([&] { extractStrokesFromFile(text, {}); }).find(text + ": not an image"),
+            std::string::npos);
+  EXPECT_NE(message([&] { extractStrokesFromFile(empty, {}); }).find(empty + ": the image file is empty"),
+            std::string::npos);
+  EXPECT_NE(message([&] { extractStrokesFromFile(folder + "/missing.png", {}); }).find("no such file"),
+            std::string::npos);
+  EXPECT_NE(message([] {
+              cv::Mat image = whitePage();
+              cv::line(image, {10, 10}, {100, 10}, 0, 3);
+              StrokeExtractionConfig config;
+              config.threshold = 300;
+              extractStrokes(image, config, "line.png");
+            }).find("line.png: the threshold must be a grey level in 0..255, not 300"),
+            std::string::npos);
+}
+
+TEST(StrokeExtraction, LargeImagesAreReducedAndKeepThinLines) {
+  cv::Mat image = whitePage(3000, 2400);
+  cv::line(image, {100, 1200}, {2900, 1200}, 0, 1);  // one pixel wide
+  cv::circle(image, {1500, 600}, 400, 0, 1);
+  StrokeExtractionConfig config;
+  config.max_image_pixels = 1000L * 1000L;
+  const RasterStrokes raster = extractStrokes(image, config, "large.png");
+  EXPECT_TRUE(raster.downscaled());
+  EXPECT_LE(static_cast<long>(raster.processed_size.area()), config.max_image_pixels);
+  EXPECT_EQ(raster.image_size, image.size());
+  ASSERT_EQ(raster.strokes_px.size(), 2u);
+  // Back in the input's pixels, within the reduction's resolution.
+  const double cell = static_cast<double>(image.cols) / raster.processed_size.width;
+  bool line_found = false, circle_found = false;
+  for (const auto& stroke : raster.strokes_px) {
+    if (stroke.front() == stroke.back()) {
+      circle_found = true;
+      for (const Eigen::Vector2d& p : stroke)
+        EXPECT_NEAR((p - Eigen::Vector2d(1500, 600)).norm(), 400, 2 * cell);
+    } else {
+      line_found = true;
+      EXPECT_NEAR(pixelLength(stroke), 2800, 3 * cell);
+      EXPECT_NEAR(stroke.front().y(), 1200, cell);
+    }
+  }
+  EXPECT_TRUE(line_found && circle_found);
+}
+
+TEST(StrokeShapes, RectangleFromTheUpperLeftCornerClockwise) {
+  const std::vector<Stroke> strokes = rectangleShape(0.30, 0.15, {0.01, 0.02});
+  ASSERT_EQ(strokes.size(), 1u);
+  const auto& p = strokes[0].points;
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[0], Eigen::Vector2d(0.01 - 0.15, 0.02 - 0.075));  // upper left (y down)
+  EXPECT_EQ(p[1], Eigen::Vector2d(0.01 + 0.15, 0.02 - 0.075));  // then right along the top
+  EXPECT_EQ(p[2], Eigen::Vector2d(0.01 + 0.15, 0.02 + 0.075));
+  EXPECT_EQ(p[4], p[0]);
+  EXPECT_NEAR(strokeLength(strokes[0]), 0.90, 1e-12);
+}
+
+TEST(StrokeShapes, CircleFromItsLeftmostPointClockwise) {
+  const std::vector<Stroke> strokes = circleShape(0.10, {0.02, 0.0}, 1e-5);
+  ASSERT_EQ(strokes.size(), 1u);
+  const auto& p = strokes[0].points;
+  EXPECT_NEAR((p.front() - Eigen::Vector2d(-0.03, 0)).norm(), 0, 1e-15);
+  EXPECT_EQ(p.front(), p.back());
+  EXPECT_LT(p[1].y(), 0.0) << "up first: clockwise as seen with y down";
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_NEAR((p[i] - Eigen::Vector2d(0.02, 0)).norm(), 0.05, 1e-12);
+    if (i > 0) {  // chord sagitta within the tolerance
+      EXPECT_LE(0.05 - ((p[i] + p[i - 1]) / 2 - Eigen::Vector2d(0.02, 0)).norm(), 1e-5);
+    }
+  }
+}
+
+TEST(StrokeShapes, BoardVerticalsThenHorizontalsTopToBottomLeftToRight) {
+  TicTacToeBoard board;
+  board.size = 0.15;
+  const std::vector<Stroke> strokes = boardShape(board);
+  ASSERT_EQ(strokes.size(), 4u);
+  const double s = 0.15;
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> expected{{{-s / 6, -s / 2}, {-s / 6, s / 2}},
+                                                                          {{s / 6, -s / 2}, {s / 6, s / 2}},
+                                                                          {{-s / 2, -s / 6}, {s / 2, -s / 6}},
+                                                                          {{-s / 2, s / 6}, {s / 2, s / 6}}};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR((strokes[i].points.front() - expected[i].first).norm(), 0, 1e-15) << i;
+    EXPECT_NEAR((strokes[i].points.back() - expected[i].second).norm(), 0, 1e-15) << i;
+  }
+  EXPECT_NEAR((board.cellCentre(0, 2) - Eigen::Vector2d(0.05, -0.05)).norm(), 0, 1e-15);
+}
+
+TEST(StrokeShapes, SmileyFaceEyesMouth) {
+  const std::vector<Stroke> strokes = smileyShape(0.20);
+  ASSERT_EQ(strokes.size(), 4u);
+  EXPECT_TRUE(isClosed(strokes[0]));
+  EXPECT_NEAR(strokeLength(strokes[0]), M_PI * 0.20, 2e-4 * M_PI * 0.20);
+  for (int eye = 1; eye <= 2; ++eye) {
+    EXPECT_FALSE(isClosed(strokes[eye]));
+    EXPECT_LT(strokes[eye].points.front().x(), strokes[eye].points.back().x()) << "left to right";
+    // Chords are a little shorter than the arc they stand for.
+    EXPECT_NEAR(strokeLength(strokes[eye]), M_PI * 0.014, 3e-5) << "a half circle";
+  }
+  EXPECT_LT(strokes[1].points.front().x(), strokes[2].points.front().x()) << "left eye first";
+  const Stroke& mouth = strokes[3];
+  EXPECT_GT(mouth.points[mouth.points.size() / 2].y(), mouth.points.front().y()) << "through the bottom";
+  EXPECT_NEAR(strokeLength(mouth), M_PI * 0.05, 3e-5);
+}
+
+TEST(StrokeShapes, SpecsAndTheirErrors) {
+  EXPECT_NEAR(strokeLength(shapeFromSpec("shape:rectangle:300x150")[0]), 0.9, 1e-12);
+  EXPECT_NEAR(strokeLength(shapeFromSpec("shape:rectangle")[0]), 0.9, 1e-12);
+  EXPECT_NEAR(strokeLength(shapeFromSpec("shape:circle:100")[0]), M_PI * 0.1, 2e-4 * M_PI * 0.1);
+  EXPECT_EQ(shapeFromSpec("shape:board:120").size(), 4u);
+  EXPECT_EQ(shapeFromSpec("shape:smiley").size(), 4u);
+  const std::vector<Stroke> cross = shapeFromSpec("shape:cross:40", {0.01, 0.0});
+  ASSERT_EQ(cross.size(), 2u);
+  EXPECT_NEAR((cross[0].points.front() - Eigen::Vector2d(-0.01, -0.02)).norm(), 0, 1e-15)
+      << "upper left first";
+  const std::vector<Stroke> mark = shapeFromSpec("shape:circle-mark@1,3");
+  EXPECT_NEAR((strokeBounds(mark).centre() - Eigen::Vector2d(0.05, -0.05)).norm(), 0, 1e-6);
+  EXPECT_NEAR(strokeBounds(mark).size().x(), 0.03, 1e-6);
+  EXPECT_EQ(shapeFromSpec("shape:circle_mark:30").size(), 1u);
+  for (const std::string bad : {"shape:rectangle:300", "shape:circle:-5", "shape:circle:abc", "shape:star",
+                                "shape:cross@4,1", "shape:board@1,1"}) {
+    try {
+      shapeFromSpec(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(bad + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(StrokeOrder, ShortensPenUpTravelOnTwentyStrokes) {
+  // Twenty short strokes on a 5 x 4 grid, in a shuffled order and random
+  // directions.
+  std::mt19937 rng(7);
+  std::vector<Stroke> strokes;
+  for (int row = 0; row < 4; ++row) {
+    for (int column = 0; column < 5; ++column) {
+      const Eigen::Vector2d at(0.05 * column, 0.05 * row);
+      strokes.push_back({{at, at + Eigen::Vector2d(0.02, 0.01)}});
+    }
+  }
+  std::shuffle(strokes.begin(), strokes.end(), rng);
+  for (Stroke& stroke : strokes) {
+    if (rng() % 2) stroke = reversed(stroke);
+  }
+  const OrderedStrokes ordered = orderStrokes(strokes);
+  EXPECT_NEAR(ordered.pen_up_before, penUpTravel(strokes), 1e-12);
+  EXPECT_NEAR(ordered.pen_up_after, penUpTravel(ordered.strokes), 1e-12);
+  EXPECT_LT(ordered.pen_up_after, 0.5 * ordered.pen_up_before);
+  // A serpentine through the grid needs 19 hops of about 3-5 cm at best.
+  EXPECT_LT(ordered.pen_up_after, 19 * 0.055);
+  std::printf("pen-up travel on 20 strokes: %.1f mm in the input order, %.1f mm ordered\n",
+              ordered.pen_up_before * 1000, ordered.pen_up_after * 1000);
+  // The same strokes, each whole, in one direction or the other.
+  ASSERT_EQ(ordered.strokes.size(), strokes.size());
+  std::vector<bool> matched(strokes.size(), false);
+  for (const Stroke& stroke : ordered.strokes) {
+    bool found = false;
+    for (size_t i = 0; i < strokes.size() && !found; ++i) {
+      if (matched[i]) continue;
+      if (stroke.points == strokes[i].points || stroke.points == reversed(strokes[i]).points) {
+        matched[i] = found = true;
+      }
+    }
+    EXPECT_TRUE(found);
+  }
+  EXPECT_NEAR(penDownLength(ordered.strokes), penDownLength(strokes), 1e-12);
+}
+
+TEST(StrokeOrder, ClosedStrokesAreEnteredAtTheirNearestVertex) {
+  std::vector<Stroke> strokes = rectangleShape(0.1, 0.1, {0.0, 0.0});
+  strokes.push_back({{{0.06, 0.05}, {0.2, 0.05}}});  // starts beside the lower-right corner
+  strokes.insert(strokes.begin(), Stroke{{{-0.3, 0.05}, {0.05, 0.05}}});
+  const OrderedStrokes ordered = orderStrokes(strokes, {Eigen::Vector2d(-0.3, 0.05), true, 30});
+  ASSERT_EQ(ordered.strokes.size(), 3u);
+  EXPECT_NEAR(ordered.pen_up_after, 0.0 + 0.01, 1e-12);
+  EXPECT_TRUE(isClosed(ordered.strokes[1]));
+  EXPECT_EQ(ordered.strokes[1].points.front(), Eigen::Vector2d(0.05, 0.05));
+  EXPECT_NEAR(strokeLength(ordered.strokes[1]), 0.4, 1e-12);
+}
+
+TEST(StrokeFiles, JsonRoundTripInMillimetres) {
+  const std::vector<Stroke> strokes = smileyShape(0.2, {0.01, -0.02});
+  const std::string text = strokesJson(strokes);
+  EXPECT_EQ(text.rfind("{\"strokes\":[{\"points\":[[", 0), 0u);
+  const std::vector<Stroke> back = strokesFromJson(text, "strokes.json");
+  ASSERT_EQ(back.size(), strokes.size());
+  for (size_t i = 0; i < strokes.size(); ++i) {
+    ASSERT_EQ(back[i].points.size(), strokes[i].points.size());
+    for (size_t k = 0; k < strokes[i].points.size(); ++k) {
+      EXPECT_NEAR((back[i].points[k] - strokes[i].points[k]).norm(), 0, 1e-6);
+    }
+  }
+  EXPECT_NEAR(back[0].points[0].x(), 0.01 - 0.1, 1e-9) << "millimetres, sheet frame";
+  try {
+    strokesFromJson(R"({"strokes": [{"points": [[1, 2], [3]]}]})", "bad.json");
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.json: strokes[0].points holds [3], not [x_mm, y_mm]");
+  }
+}
+
+TEST(StrokeFiles, PreviewShowsPenDownAndPenUp) {
+  PenTrajectory trajectory;
+  auto sample = [](double x, double y, double z, bool drawing) {
+    PenSample s;
+    s.position = {x, y, z};
+    s.drawing = drawing;
+    return s;
+  };
+  trajectory.samples = {sample(-0.1, 0, -0.05, false), sample(-0.1, 0, 0, true), sample(0.1, 0, 0, true),
+                        sample(0.1, 0, -0.05, false), sample(0.1, 0.05, -0.05, false)};
+  SheetConfig sheet;
+  const cv::Mat image = renderPreview(trajectory, sheet, 2.0);
+  EXPECT_EQ(image.cols, 840);
+  EXPECT_EQ(image.rows, 594);
+  const cv::Vec3b down = image.at<cv::Vec3b>(297, 420), up = image.at<cv::Vec3b>(297 + 50, 620);
+  EXPECT_GT(down[0], down[2]) << "pen down in blue";
+  EXPECT_GT(up[2], up[0]) << "pen up in orange";
+  EXPECT_EQ(image.at<cv::Vec3b>(100, 420), cv::Vec3b(255, 255, 255)) << "white paper";
+}
+
+// The program beside this test's executable, when it was built.
+std::string drawProgram() {
+  char self[4096] = {0};
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return "";
+  const std::filesystem::path program =
+      std::filesystem::path(std::string(self, n)).parent_path() / "baxter-draw";
+  return std::filesystem::exists(program) ? program.string() : "";
+}
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult runCommand(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST(StrokeCommand, BadInputGivesOneLineAndAFailure) {
+  const std::string program = drawProgram();
+  if (program.empty()) GTEST_SKIP() << "baxter-draw is not built (no MuJoCo backend)";
+  const std::string folder = scratchFolder("command");
+  const std::string text = folder + "/drawing.png", white = folder + "/white.png",
+                    svg = folder + "/empty.svg";
+  writeTextFileAtomically(text, "hello\n");
+  cv::imwrite(white, whitePage());
+  writeTextFileAtomically(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\"><text>hi</text></svg>");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {text, text + ": not an image OpenCV can decode"},
+      {white, white + ": no pixel is darker than the threshold 70"},
+      {svg, svg + ": the SVG has no path or shape to draw"},
+      {folder + "/missing.png", folder + "/missing.png: cannot read the image (no such file)"},
+      {"shape:hexagon", "shape:hexagon: no shape called \"hexagon\""}};
+  for (const auto& [input, expected] : cases) {
+    const CommandResult result = runCommand(program + " strokes '" + input + "' --out '" + folder + "/out'");
+    EXPECT_NE(result.status, 0) << input;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+    EXPECT_NE(result.output.find("baxter-draw: " + expected), std::string::npos) << result.output;
+  }
+}
+
+TEST(StrokeCommand, ShapeGivesItsFiles) {
+  const std::string program = drawProgram();
+  if (program.empty()) GTEST_SKIP() << "baxter-draw is not built (no MuJoCo backend)";
+  const std::string folder = scratchFolder("shape");
+  const CommandResult result =
+      runCommand(program + " strokes shape:rectangle:300x150 --out '" + folder + "'");
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("shape:rectangle:300x150: 1 strokes, pen down 899."), std::string::npos)
+      << result.output;
+  const std::vector<Stroke> strokes =
+      strokesFromJson(readTextFile(folder + "/strokes.json", "strokes"), folder + "/strokes.json");
+  ASSERT_EQ(strokes.size(), 1u);
+  EXPECT_NEAR((strokes[0].points[0] - Eigen::Vector2d(-0.15, -0.075)).norm(), 0, 1e-9);
+  EXPECT_FALSE(cv::imread(folder + "/preview.png").empty());
+  EXPECT_NE(readTextFile(folder + "/strokes.svg", "strokes").find("<polyline points=\"-150,-75 150,-75"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace baxter

@@ -1,0 +1,45 @@
+// baxter-draw's run and compare commands: a scenario drawn in the twin (or
+// on the robot), with its pictures, metrics, plots and report.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drawing_session.h"
+#include "scenario.h"
+#include "stroke_plan.h"
+
+namespace baxter {
+
+// The stroke planner's settings for a scenario.
+StrokePlanConfig strokePlanConfig(const Scenario& scenario);
+// The planner's input text for a scenario (a shape spec or a file path).
+std::string strokeInput(const Scenario& scenario);
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  std::optional<int> seed;
+  std::string backend = "sim";
+  bool quiet = false;  // no progress line
+};
+
+// Everything a run produced, for the command and for compare.
+struct RunOutcome {
+  nlohmann::json metrics;
+  std::vector<std::string> violations;
+};
+
+// Runs one scenario and writes its outputs; throws std::runtime_error with
+// one line on any error.
+RunOutcome runScenario(const RunOptions& options);
+
+// The compare command: a matrix of scenarios, each run several times with
+// its own seed in parallel processes, aggregated into compare.md,
+// compare.csv and compare.html in out_dir. Returns the exit status.
+int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs, const std::string& out_dir,
+                     const std::string& program);
+
+}  // namespace baxter
