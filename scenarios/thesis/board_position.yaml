@@ -13,3 +13,9 @@ planning:
   max_speed: 0.1
 controller:
   type: position
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 30.0}
+  coverage: {min: 0.00}
+  planned_chamfer_mm: {max: 1.2}
+  plane_position_error_mm: {max: 2}

@@ -12,3 +12,7 @@ planning:
   max_speed: 0.05
 controller:
   type: position
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  planned_chamfer_mm: {max: 1.1}
+  plane_position_error_mm: {max: 2}

@@ -12,3 +12,9 @@ planning:
   max_speed: 0.05
 controller:
   type: velocity
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 1.2}
+  coverage: {min: 0.84}
+  planned_chamfer_mm: {max: 1.8}
+  plane_position_error_mm: {max: 2}

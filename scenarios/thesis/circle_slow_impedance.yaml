@@ -12,3 +12,8 @@ planning:
   max_speed: 0.025
 controller:
   type: impedance
+bounds:
+  # The best controller: at least as tight as chamfer 1.5 mm and coverage 0.95.
+  chamfer_mm: {max: 1.5}
+  coverage: {min: 0.95}
+  plane_position_error_mm: {max: 2}

@@ -12,3 +12,9 @@ planning:
   max_speed: 0.025
 controller:
   type: velocity
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 0.9}
+  coverage: {min: 0.83}
+  planned_chamfer_mm: {max: 1.3}
+  plane_position_error_mm: {max: 2}

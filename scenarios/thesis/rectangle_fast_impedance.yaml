@@ -13,3 +13,9 @@ planning:
   max_speed: 0.1
 controller:
   type: impedance
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 1.7}
+  coverage: {min: 0.49}
+  planned_chamfer_mm: {max: 2.3}
+  plane_position_error_mm: {max: 2}

@@ -13,3 +13,9 @@ planning:
   max_speed: 0.1
 controller:
   type: velocity
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 1.6}
+  coverage: {min: 0.43}
+  planned_chamfer_mm: {max: 1.4}
+  plane_position_error_mm: {max: 2}

@@ -13,3 +13,9 @@ planning:
   max_speed: 0.05
 controller:
   type: torque
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 17.6}
+  coverage: {min: 0.00}
+  planned_chamfer_mm: {max: 16.0}
+  plane_position_error_mm: {max: 2}

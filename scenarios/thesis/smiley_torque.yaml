@@ -12,3 +12,9 @@ planning:
   max_speed: 0.05
 controller:
   type: torque
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 20.0}
+  coverage: {min: 0.00}
+  planned_chamfer_mm: {max: 15.4}
+  plane_position_error_mm: {max: 2}

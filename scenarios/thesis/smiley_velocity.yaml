@@ -12,3 +12,9 @@ planning:
   max_speed: 0.05
 controller:
   type: velocity
+bounds:
+  # Regression bounds from a run at this seed, with room for small changes.
+  chamfer_mm: {max: 1.1}
+  coverage: {min: 0.76}
+  planned_chamfer_mm: {max: 1.6}
+  plane_position_error_mm: {max: 2}
