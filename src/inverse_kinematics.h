@@ -31,6 +31,7 @@ struct InverseKinematicsState {
 // construction.
 class InverseKinematics {
  public:
+  // The IK of the chain from the robot base to the pen tip.
   InverseKinematics(const ArmChain& pen_chain, const InverseKinematicsConfig& config);
 
   // Starts from the given joint positions (normally the measured ones).
@@ -39,7 +40,9 @@ class InverseKinematics {
   // the previous joint positions) if anything turned non-finite.
   bool step(const PenTarget& target, double period) noexcept;
 
+  // The integrated joint positions and what the last step measured.
   const InverseKinematicsState& state() const { return state_; }
+  // The gains and limits, and the chain, the IK was built with.
   const InverseKinematicsConfig& config() const { return config_; }
   const ArmChain& chain() const { return chain_; }
 

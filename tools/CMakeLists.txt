@@ -14,7 +14,7 @@ if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-draw baxter_draw.cc draw_run.cc)
   target_link_libraries(baxter-draw PRIVATE baxter_sim)
 
-  add_executable(baxter-bench baxter_bench.cc)
+  add_executable(baxter-bench baxter_bench.cc draw_run.cc)
   target_link_libraries(baxter-bench PRIVATE baxter_sim nlohmann_json::nlohmann_json)
 
   # The generated models, for MuJoCo's viewer and for inspection; rebuilt

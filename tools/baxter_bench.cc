@@ -9,7 +9,13 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "draw_run.h"
+#include "dot_tracker.h"
+#include "model_files.h"
 #include "mujoco_twin.h"
+#include "sheet_pose.h"
+#include <filesystem>
+#include <unistd.h>
 #include "pose_solver.h"
 #include "stroke_extraction.h"
 #include "twin_scene.h"
@@ -210,6 +216,42 @@ nlohmann::json measureStrokeExtraction(int runs) {
           {"stroke_count", strokes}};
 }
 
+// Tracking and pose on one 640x400 frame, the dots already found.
+double measureVisionFrameMilliseconds(baxter::MujocoTwin& twin, int repetitions) {
+  baxter::CameraFrame frame;
+  twin.grabLeftHandImage(frame);
+  baxter::DotTracker tracker;
+  baxter::SheetPoseEstimator estimator(twin.config().scene.sheet.dotCenters());
+  if (tracker.process(frame.image) != 4) throw std::runtime_error("the bench picture shows no four dots");
+  estimator.estimate(tracker.dots(), frame.intrinsics);
+  const auto start = Clock::now();
+  for (int i = 0; i < repetitions; ++i) {
+    tracker.process(frame.image);
+    estimator.estimate(tracker.dots(), frame.intrinsics);
+  }
+  return secondsSince(start) * 1000.0 / repetitions;
+}
+
+// The whole sheet estimation without rendering: the whole-picture search on
+// a first frame and the refinement over four more.
+double measureSheetEstimateMilliseconds(baxter::MujocoTwin& twin) {
+  std::vector<baxter::CameraFrame> frames(5);
+  for (baxter::CameraFrame& frame : frames) twin.grabLeftHandImage(frame);
+  baxter::RobotState state;
+  twin.read(state);
+  const baxter::ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
+  const auto start = Clock::now();
+  baxter::DotTracker tracker;
+  baxter::SheetPoseEstimator estimator(twin.config().scene.sheet.dotCenters());
+  Eigen::Isometry3d rMo = Eigen::Isometry3d::Identity();
+  for (const baxter::CameraFrame& frame : frames) {
+    if (tracker.process(frame.image) != 4) continue;
+    rMo = camera.tipPose(state.left.position) * estimator.estimate(tracker.dots(), frame.intrinsics).cMo;
+  }
+  (void)rMo;
+  return secondsSince(start) * 1000.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -238,6 +280,22 @@ int main(int argc, char** argv) {
     figures["twin_overhead"] = runs[1].overhead;
     figures["twin_sim_seconds"] = runs[1].simulated_seconds;
     figures["twin_ink_fraction"] = runs[1].ink_fraction;
+    {
+      baxter::MujocoTwin twin{baxter::TwinConfig{}};
+      figures["vision_frame_ms"] = measureVisionFrameMilliseconds(twin, 200);
+      figures["sheet_estimate_ms"] = measureSheetEstimateMilliseconds(twin);
+    }
+    {
+      // The default drawing from start to report, as `baxter-draw run` does it.
+      baxter::RunOptions run;
+      run.scenario_path = baxter::modelsDirectory() + "/../scenarios/default.yaml";
+      run.out_dir = "/tmp/baxter-bench-default-" + std::to_string(getpid());
+      run.quiet = true;
+      const auto start = Clock::now();
+      baxter::runScenario(run);
+      figures["smiley_wall_s"] = secondsSince(start);
+      std::filesystem::remove_all(run.out_dir);
+    }
     if (json) {
       std::cout << figures.dump() << "\n";
     } else {
