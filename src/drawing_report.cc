@@ -177,7 +177,8 @@ std::string plotScript(double band_low, double band_high) {
        "set ylabel 'N'\n";
   g << "set object 1 rect from graph 0, first " << band_low << " to graph 1, first " << band_high
     << " fc rgb '#d8f0d8' fs solid 0.5 behind\n";
-  g << "plot 'plot_data.csv' using 1:'force_x' with lines title 'x', '' using 1:'force_y' with lines title 'y', "
+  g << "plot 'plot_data.csv' using 1:'force_x' with lines title 'x', '' using 1:'force_y' with lines title "
+       "'y', "
        "'' using 1:'normal_force_n' with lines lw 2 title 'pressing (estimated)', "
        "'' using 1:'true_force_n' with lines lw 1 dt 3 title 'pressing (true, twin only)'\n"
        "unset object 1\n"
@@ -278,7 +279,8 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
     writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
     writeLog(partial / "log.csv", result.log, result.sheet.rMo);
     // The plots need no more points than they have pixels across.
-    writeLog(partial / "plot_data.csv", result.log, result.sheet.rMo, std::max<size_t>(1, result.log.size() / 1500));
+    writeLog(partial / "plot_data.csv", result.log, result.sheet.rMo,
+             std::max<size_t>(1, result.log.size() / 1500));
     const double low = metrics["pen_force_band_n"][0].get<double>(),
                  high = metrics["pen_force_band_n"][1].get<double>();
     writeTextFileAtomically((partial / "plots.gp").string(), plotScript(low, high));

@@ -115,8 +115,8 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   if (!unreachable.empty()) throw std::runtime_error(unreachable);
 
   // 5. Above the first point, then the strokes.
-  const PoseSolution first = solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo),
-                                       config_.initial_pose.right);
+  const PoseSolution first =
+      solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
   moveRightArmTo(first.q, progress, "approach");
   RobotState state;
   robot_.read(state);
@@ -138,8 +138,8 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     if (output.status != ControlStatus::kOk) {
       result.completed = false;
       std::ostringstream reason;
-      reason << "the " << controller.name() << " controller stopped the drawing at " << robot_.time() - drawing_start
-             << " s: " << statusName(output.status);
+      reason << "the " << controller.name() << " controller stopped the drawing at "
+             << robot_.time() - drawing_start << " s: " << statusName(output.status);
       result.stop_reason = reason.str();
       break;
     }

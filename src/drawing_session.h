@@ -21,8 +21,8 @@
 namespace baxter {
 
 struct SessionConfig {
-  BothArms initial_pose;                 // where the arms start and end (drawing_ready)
-  SheetConfig sheet;                     // the sheet's layout (dots) as the robot knows it
+  BothArms initial_pose;  // where the arms start and end (drawing_ready)
+  SheetConfig sheet;      // the sheet's layout (dots) as the robot knows it
   SheetEstimationConfig sheet_estimation;
   FrontView front_view;
   double expected_stroke_width = 0.002;  // m, of the expected and planned pictures
@@ -42,9 +42,9 @@ struct SessionTick {
   Eigen::Vector3d pen_position = Eigen::Vector3d::Zero();    // m, robot base frame, measured
   Eigen::Vector3d pen_reference = Eigen::Vector3d::Zero();   // m, robot base frame
   Eigen::Vector3d force_in_sheet = Eigen::Vector3d::Zero();  // N
-  double normal_force = 0.0;    // N, the controller's pressing force estimate
-  double true_force = 0.0;      // N, from the simulation's truth (0 on the robot)
-  double height_offset = 0.0;   // m
+  double normal_force = 0.0;                                 // N, the controller's pressing force estimate
+  double true_force = 0.0;     // N, from the simulation's truth (0 on the robot)
+  double height_offset = 0.0;  // m
   bool drawing = false;
   bool contact = false;
   int stroke = -1;
@@ -58,7 +58,7 @@ struct SessionProgress {
 };
 
 struct SessionResult {
-  bool completed = false;         // false: stopped early, see stop_reason
+  bool completed = false;  // false: stopped early, see stop_reason
   std::string stop_reason;
   SheetEstimate sheet;
   CameraFrame camera_before;
@@ -70,8 +70,8 @@ struct SessionResult {
   cv::Mat drawn_front_view;
   DrawingComparison expected_vs_planned;
   DrawingComparison expected_vs_drawn;
-  double drawing_time_s = 0.0;    // robot time spent following the trajectory
-  double session_time_s = 0.0;    // robot time of the whole session
+  double drawing_time_s = 0.0;  // robot time spent following the trajectory
+  double session_time_s = 0.0;  // robot time of the whole session
 };
 
 class DrawingSession {

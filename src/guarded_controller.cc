@@ -80,7 +80,10 @@ void GuardedController::setTorqueLimit(const JointVector& limit) {
 }
 
 void GuardedController::reset(const RobotState& state) {
-  hold_ = state.right.position.allFinite() ? state.right.position : hold_;
+  if (state.right.position.allFinite()) {
+    hold_ = state.right.position;
+    has_hold_ = true;
+  }
   force_.reset(state);
   resetLaw(state);
 }
@@ -129,6 +132,7 @@ void GuardedController::update(const ControlInput& input, ControlOutput& output)
     output.status = ControlStatus::kNonFiniteValue;
   } else {
     hold_ = state.right.position;
+    has_hold_ = true;
     force_.update(state, input.rMo, !target.drawing, input.period);
     output.force_in_sheet = force_.forceInSheet();
     output.normal_force = force_.pressingForce();
@@ -147,9 +151,10 @@ void GuardedController::update(const ControlInput& input, ControlOutput& output)
     }
   }
   if (output.status != ControlStatus::kOk) {
-    // A safe stop holds where the arm is; lifting the pen is the session's.
-    output.command.mode = CommandMode::kPosition;
-    output.command.values = hold_;
+    // A safe stop holds where the arm is (lifting the pen is the
+    // session's); before any finite position, a zero velocity stops it.
+    output.command.mode = has_hold_ ? CommandMode::kPosition : CommandMode::kVelocity;
+    output.command.values = has_hold_ ? hold_ : JointVector::Zero();
     output.commanded_torque.setZero();
   }
 }

@@ -85,6 +85,7 @@ class GuardedController : public DrawingController {
   JointVector speed_limit_;                 // rad/s
   JointVector torque_limit_;                // N·m
   JointVector hold_ = JointVector::Zero();  // rad, the last finite measured position
+  bool has_hold_ = false;                   // a finite position has been measured
 };
 
 // True when every coefficient of the state the controllers read is finite.

@@ -23,8 +23,8 @@ Eigen::Isometry3d refineWithTouchedPlane(const Eigen::Isometry3d& visual, const 
   const Eigen::Vector3d normal = touched.linear().col(2);
   Eigen::Isometry3d refined = visual;
   // The least rotation that brings the visual normal onto the touched one.
-  refined.linear() = Eigen::Quaterniond::FromTwoVectors(visual.linear().col(2), normal).toRotationMatrix() *
-                     visual.linear();
+  refined.linear() =
+      Eigen::Quaterniond::FromTwoVectors(visual.linear().col(2), normal).toRotationMatrix() * visual.linear();
   // The visual origin moved along the normal onto the touched plane.
   const double off_plane = normal.dot(visual.translation() - touched.translation());
   refined.translation() = visual.translation() - off_plane * normal;
@@ -33,7 +33,8 @@ Eigen::Isometry3d refineWithTouchedPlane(const Eigen::Isometry3d& visual, const 
 
 namespace {
 
-void moveTo(RobotBackend& robot, const JointVector& target, const JointVector& left_hold, double joint_speed) {
+void moveTo(RobotBackend& robot, const JointVector& target, const JointVector& left_hold,
+            double joint_speed) {
   RobotState state;
   robot.read(state);
   const JointVector start = state.right.position;
@@ -52,8 +53,9 @@ void moveTo(RobotBackend& robot, const JointVector& target, const JointVector& l
 }  // namespace
 
 TouchResult touchThreePoints(RobotBackend& robot, DrawingController& controller, const ArmChain& pen_chain,
-                             const std::array<Eigen::Vector3d, 3>& points, const Eigen::Isometry3d& believed_rMo,
-                             const JointVector& left_hold, const HapticConfig& config) {
+                             const std::array<Eigen::Vector3d, 3>& points,
+                             const Eigen::Isometry3d& believed_rMo, const JointVector& left_hold,
+                             const HapticConfig& config) {
   TouchResult result;
   const Eigen::Vector3d axis = believed_rMo.linear().col(2);
   const char* names[] = {"upper-left", "upper-right", "lower-left"};
@@ -82,14 +84,16 @@ TouchResult touchThreePoints(RobotBackend& robot, DrawingController& controller,
     while (robot.time() - start < config.timeout) {
       robot.read(input.state);
       // The reference goes down slowly until the force says the paper is there.
-      if (output.normal_force < config.contact_force) depth = std::min(depth + config.descent_speed * input.period, config.max_depth);
+      if (output.normal_force < config.contact_force)
+        depth = std::min(depth + config.descent_speed * input.period, config.max_depth);
       input.target.position = points[i] + depth * axis;
       input.target.velocity.setZero();
       input.target.axis = axis;
       input.target.drawing = true;
       controller.update(input, output);
       if (output.status != ControlStatus::kOk) {
-        throw std::runtime_error(std::string("touching the ") + names[i] + " dot stopped: " + statusName(output.status));
+        throw std::runtime_error(std::string("touching the ") + names[i] +
+                                 " dot stopped: " + statusName(output.status));
       }
       robot.write(ArmSide::kRight, output.command);
       robot.write(ArmSide::kLeft, {CommandMode::kPosition, left_hold});

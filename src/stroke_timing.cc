@@ -268,7 +268,8 @@ PenTrajectory timeWithSpeedProfile(const std::vector<Stroke>& strokes, const Str
 
 // The thesis: equal steps of at most speed * period along each segment, one
 // per tick; the feed-forward velocity is the next step over the period
-// (eq. 24).
+// (eq. 24). The step is measured along the segment, where the thesis tests
+// |dx| and |dy| apart, which lets a diagonal run 1.4 times too fast.
 PenTrajectory timeAtConstantSpeed(const std::vector<Stroke>& strokes, const StrokeTimingConfig& c) {
   const double step_speed = c.max_step / c.period;
   const double drawing_step = std::min(c.max_drawing_speed, step_speed) * c.period;

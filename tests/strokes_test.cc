@@ -42,10 +42,23 @@ cv::Mat whitePage(int width = 640, int height = 480) {
   return cv::Mat(height, width, CV_8UC1, cv::Scalar(255));
 }
 
+// This process's scratch folder, removed when the tests end.
+std::filesystem::path scratchRoot() {
+  return std::filesystem::temp_directory_path() / ("baxter_strokes_test_" + std::to_string(::getpid()));
+}
+
+class RemoveScratch : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(scratchRoot(), ignored);
+  }
+};
+const ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 // A scratch folder of its own for each test.
 std::string scratchFolder(const std::string& name) {
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / ("baxter_strokes_test_" + std::to_string(::getpid())) / name;
+  const std::filesystem::path folder = scratchRoot() / name;
   std::filesystem::create_directories(folder);
   return folder.string();
 }

@@ -9,14 +9,14 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "draw_run.h"
+#include <unistd.h>
+#include <filesystem>
 #include "dot_tracker.h"
+#include "draw_run.h"
 #include "model_files.h"
 #include "mujoco_twin.h"
-#include "sheet_pose.h"
-#include <filesystem>
-#include <unistd.h>
 #include "pose_solver.h"
+#include "sheet_pose.h"
 #include "stroke_extraction.h"
 #include "twin_scene.h"
 

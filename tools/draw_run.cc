@@ -1,18 +1,18 @@
 #include "draw_run.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+#include <visp3/core/vpConfig.h>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <opencv2/core/version.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
-#include <visp3/core/vpConfig.h>
 
 #include "controller_factory.h"
 #include "drawing_report.h"
@@ -29,12 +29,18 @@ std::string strokeInput(const Scenario& s) {
   if (in.kind != "shape") return in.path;
   std::ostringstream spec;
   spec << "shape:";
-  if (in.shape == "rectangle") spec << "rectangle:" << in.width_mm << "x" << in.height_mm;
-  else if (in.shape == "circle") spec << "circle:" << in.diameter_mm;
-  else if (in.shape == "smiley") spec << "smiley:" << in.size_mm;
-  else if (in.shape == "board") spec << "board:" << in.width_mm;
-  else if (in.shape == "cross") spec << "cross:" << in.diameter_mm;
-  else spec << "circle-mark:" << in.diameter_mm;
+  if (in.shape == "rectangle")
+    spec << "rectangle:" << in.width_mm << "x" << in.height_mm;
+  else if (in.shape == "circle")
+    spec << "circle:" << in.diameter_mm;
+  else if (in.shape == "smiley")
+    spec << "smiley:" << in.size_mm;
+  else if (in.shape == "board")
+    spec << "board:" << in.width_mm;
+  else if (in.shape == "cross")
+    spec << "cross:" << in.diameter_mm;
+  else
+    spec << "circle-mark:" << in.diameter_mm;
   return spec.str();
 }
 
@@ -58,6 +64,7 @@ StrokePlanConfig strokePlanConfig(const Scenario& s) {
   t.max_drawing_speed = s.planning.max_speed;
   t.max_acceleration = s.planning.max_acceleration;
   t.hover_height = s.planning.hover_height;
+  t.landing_height = std::min(t.landing_height, t.hover_height);
   t.pen_up_speed = s.planning.travel_speed;
   config.sheet = s.twin.scene.sheet;
   return config;
@@ -111,8 +118,9 @@ void checkWritable(const std::string& directory) {
 RunOutcome runScenario(const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (options.backend != "sim") {
-    throw std::runtime_error("--backend " + options.backend +
-                             ": this build has only the simulation backend (the ROS backend is not built yet)");
+    throw std::runtime_error(
+        "--backend " + options.backend +
+        ": this build has only the simulation backend (the ROS backend is not built yet)");
   }
   Scenario scenario = loadScenario(options.scenario_path);
   if (options.seed) {
@@ -151,8 +159,10 @@ RunOutcome runScenario(const RunOptions& options) {
   context.scenario = &scenario;
   context.effective_scenario = effectiveScenarioText(scenario);
   context.strokes_svg = strokesSvg(plan.strokes, scenario.twin.scene.sheet);
-  context.versions = {{"mujoco", mujocoVersion()}, {"opencv", CV_VERSION}, {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
-                                    std::to_string(VISP_VERSION_PATCH)}};
+  context.versions = {{"mujoco", mujocoVersion()},
+                      {"opencv", CV_VERSION},
+                      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) +
+                                   "." + std::to_string(VISP_VERSION_PATCH)}};
   context.have_truth = true;
   context.true_rMo = twin.trueSheetPose();
   context.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -233,11 +243,12 @@ struct Statistic {
 
 }  // namespace
 
-int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs, const std::string& out_dir,
-                     const std::string& program) {
+int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs,
+                     const std::string& out_dir, const std::string& program) {
   std::error_code error;
   fs::create_directories(fs::path(out_dir) / "runs", error);
-  if (error) throw std::runtime_error(out_dir + ": cannot create the comparison folder (" + error.message() + ")");
+  if (error)
+    throw std::runtime_error(out_dir + ": cannot create the comparison folder (" + error.message() + ")");
   std::vector<Job> queue;
   std::map<std::string, std::string> controller_of;
   std::vector<std::string> names;
@@ -269,8 +280,8 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
         fs::create_directories(fs::path(job.out).parent_path());
         if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
         if (FILE* f = std::freopen("/dev/null", "w", stdout)) (void)f;
-        execl(program.c_str(), program.c_str(), "run", job.scenario.c_str(), "--out", job.out.c_str(), "--seed",
-              seed_text.c_str(), "--quiet", static_cast<char*>(nullptr));
+        execl(program.c_str(), program.c_str(), "run", job.scenario.c_str(), "--out", job.out.c_str(),
+              "--seed", seed_text.c_str(), "--quiet", static_cast<char*>(nullptr));
         _exit(127);
       }
       if (job.pid < 0) throw std::runtime_error("cannot start a run: fork failed");
@@ -285,15 +296,16 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
       running.erase(running.begin() + i);
       ++done;
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "  compare: %zu of %zu runs done (%zu failed), %.0f s\n", done, queue.size(), failed,
-                   seconds);
+      std::fprintf(stderr, "  compare: %zu of %zu runs done (%zu failed), %.0f s\n", done, queue.size(),
+                   failed, seconds);
       break;
     }
   }
 
   // Aggregate.
-  const char* metrics_names[] = {"match_expected_planned", "match_expected_drawn", "chamfer_mm", "coverage",
-                                 "spurious_ink", "pen_force_in_band_fraction", "max_pen_force_n", "drawing_time_s"};
+  const char* metrics_names[] = {
+      "match_expected_planned", "match_expected_drawn",       "chamfer_mm",      "coverage",
+      "spurious_ink",           "pen_force_in_band_fraction", "max_pen_force_n", "drawing_time_s"};
   std::map<std::string, std::map<std::string, Statistic>> stats;
   for (const Job& job : queue) {
     std::ifstream in(fs::path(job.out) / "metrics.json");
@@ -307,15 +319,19 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
   auto drawingOf = [&](const std::string& name) {
     const std::string controller = controller_of[name];
     const std::string suffix = "_" + controller;
-    return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0
+    return name.size() > suffix.size() &&
+                   name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0
                ? name.substr(0, name.size() - suffix.size())
                : name;
   };
   std::ostringstream md, csv;
-  md << "# Controller comparison\n\n" << runs << " run(s) per scenario, seeds from each scenario's own. Match values "
-     << "(matchShapes I1, lower is better) as the thesis's Tables 4 and 5, mean ± std; the thesis's published "
+  md << "# Controller comparison\n\n"
+     << runs << " run(s) per scenario, seeds from each scenario's own. Match values "
+     << "(matchShapes I1, lower is better) as the thesis's Tables 4 and 5, mean ± std; the thesis's "
+        "published "
         "values beside them.\n\n";
-  md << "| drawing | controller | exp/planned | thesis exp/planned | exp/drawn | thesis exp/drawn | chamfer mm | "
+  md << "| drawing | controller | exp/planned | thesis exp/planned | exp/drawn | thesis exp/drawn | chamfer "
+        "mm | "
         "coverage | spurious | force in band |\n|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "scenario,drawing,controller,runs";
   for (const char* key : metrics_names) csv << "," << key << "_mean," << key << "_std";
@@ -332,26 +348,28 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
     auto& s = stats[name];
     md << "| " << drawing << " | " << controller << " | " << s["match_expected_planned"].text() << " | "
        << thesis_planned << " | " << s["match_expected_drawn"].text() << " | " << thesis_drawn << " | "
-       << s["chamfer_mm"].text() << " | " << s["coverage"].text(3) << " | " << s["spurious_ink"].text(3) << " | "
-       << s["pen_force_in_band_fraction"].text(3) << " |\n";
+       << s["chamfer_mm"].text() << " | " << s["coverage"].text(3) << " | " << s["spurious_ink"].text(3)
+       << " | " << s["pen_force_in_band_fraction"].text(3) << " |\n";
     csv << name << "," << drawing << "," << controller << "," << s["chamfer_mm"].values.size();
     for (const char* key : metrics_names) csv << "," << s[key].mean() << "," << s[key].stddev();
     csv << "\n";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  md << "\n" << queue.size() << " runs with " << jobs << " jobs in " << seconds << " s; " << failed
+  md << "\n"
+     << queue.size() << " runs with " << jobs << " jobs in " << seconds << " s; " << failed
      << " failed (their logs: runs/NAME/runN.log).\n";
   std::ostringstream html;
   html << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Controller comparison</title><style>"
           "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
           "padding:4px;vertical-align:top}img{width:260px}</style></head><body><h1>Controller comparison</h1>"
-          "<p>Drawn pictures (front view, thresholded) of each run; see compare.md for the numbers.</p><table>";
+          "<p>Drawn pictures (front view, thresholded) of each run; see compare.md for the "
+          "numbers.</p><table>";
   for (const std::string& name : names) {
     html << "<tr><th>" << name << "</th>";
     for (int r = 0; r < runs; ++r) {
       const std::string run = "runs/" + name + "/run" + std::to_string(r + 1);
-      html << "<td><a href='" << run << "/report.html'><img src='" << run << "/drawn.png'></a><br>run " << r + 1
-           << "</td>";
+      html << "<td><a href='" << run << "/report.html'><img src='" << run << "/drawn.png'></a><br>run "
+           << r + 1 << "</td>";
     }
     html << "</tr>";
   }

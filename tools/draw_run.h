@@ -39,7 +39,7 @@ RunOutcome runScenario(const RunOptions& options);
 // The compare command: a matrix of scenarios, each run several times with
 // its own seed in parallel processes, aggregated into compare.md,
 // compare.csv and compare.html in out_dir. Returns the exit status.
-int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs, const std::string& out_dir,
-                     const std::string& program);
+int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs,
+                     const std::string& out_dir, const std::string& program);
 
 }  // namespace baxter
