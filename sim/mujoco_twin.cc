@@ -302,41 +302,63 @@ void MujocoTwin::read(RobotState& state) {
   state.left_mode = left_->mode;
   state.right_mode = right_->mode;
 
-  // endpoint_state from the robot's own model: the wrench is what the
-  // measured efforts leave over after gravity, through the Jacobian.
-  const JointVector& q = state.right.position;
-  state.endpoint.pose = right_pen_chain_.tipPose(q);
-  const ArmJacobian jacobian = right_pen_chain_.jacobian(q);
-  state.endpoint.twist = jacobian * state.right.velocity;
-  const JointVector external = right_->gravity - state.right.effort;
-  const Eigen::Matrix<double, 6, 6> jjt =
-      jacobian * jacobian.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
-  state.endpoint.wrench = jjt.ldlt().solve(jacobian * external);
+  // endpoint_state from the robot's own model, at the pen tip.
+  state.endpoint = estimateEndpoint(right_pen_chain_, state.right, right_->gravity);
 }
 
-bool MujocoTwin::grabLeftHandImage(CameraFrame& frame) {
+void MujocoTwin::prepareCameraPicture() {
   mjModel* m = scene_->model();
   mjData* d = scene_->data();
   // After mj_step the poses in mjData lag the positions by one step.
   mj_kinematics(m, d);
   mj_camlight(m, d);
-  frame.image = scene_->renderLeftHandCamera();
-  frame.intrinsics = config_.scene.left_hand_camera;
-  frame.time = d->time;
+  scene_->prepareLeftHandCamera();
+}
+
+cv::Mat MujocoTwin::drawCameraPicture() {
+  cv::Mat image = scene_->drawPreparedCamera();
   const CameraEffects& e = config_.camera_effects;
-  if (e.exposure != 1.0) frame.image.convertTo(frame.image, -1, e.exposure, 0);
-  if (e.blur_sigma > 0) cv::GaussianBlur(frame.image, frame.image, cv::Size(0, 0), e.blur_sigma);
+  if (e.exposure != 1.0) image.convertTo(image, -1, e.exposure, 0);
+  if (e.blur_sigma > 0) cv::GaussianBlur(image, image, cv::Size(0, 0), e.blur_sigma);
   if (e.noise_sigma > 0) {
-    cv::Mat noise(frame.image.size(), CV_32FC3);
+    cv::Mat noise(image.size(), CV_32FC3);
     std::normal_distribution<float> gauss(0.0f, static_cast<float>(e.noise_sigma));
     for (auto it = noise.begin<cv::Vec3f>(); it != noise.end<cv::Vec3f>(); ++it) {
       *it = cv::Vec3f(gauss(camera_rng_), gauss(camera_rng_), gauss(camera_rng_));
     }
-    cv::Mat image;
-    frame.image.convertTo(image, CV_32FC3);
-    image += noise;
-    image.convertTo(frame.image, CV_8UC3);
+    cv::Mat noisy;
+    image.convertTo(noisy, CV_32FC3);
+    noisy += noise;
+    noisy.convertTo(image, CV_8UC3);
   }
+  return image;
+}
+
+bool MujocoTwin::grabLeftHandImage(CameraFrame& frame) {
+  if (camera_job_.valid()) camera_job_.wait();  // one picture at a time
+  camera_job_ = {};
+  prepareCameraPicture();
+  frame.image = drawCameraPicture();
+  frame.intrinsics = config_.scene.left_hand_camera;
+  frame.time = scene_->data()->time;
+  return true;
+}
+
+bool MujocoTwin::startLeftHandImage() {
+  if (camera_job_.valid()) return false;
+  prepareCameraPicture();
+  camera_job_time_ = scene_->data()->time;
+  camera_job_ = std::async(std::launch::async, [this] { return drawCameraPicture(); });
+  return true;
+}
+
+bool MujocoTwin::takeLeftHandImage(CameraFrame& frame) {
+  if (!camera_job_.valid() || camera_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    return false;
+  }
+  frame.image = camera_job_.get();
+  frame.intrinsics = config_.scene.left_hand_camera;
+  frame.time = camera_job_time_;
   return true;
 }
 
@@ -358,7 +380,12 @@ void MujocoTwin::inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& 
   const int thickness = std::max(1, static_cast<int>(std::lround(width * inkPixelsPerMetre())));
   cv::line(scene_->paper(), pa, pb, kInkColour, thickness, cv::LINE_8, kShift);
   cv::line(ink_, pa, pb, cv::Scalar(255), thickness, cv::LINE_8, kShift);
-  scene_->paperChanged();
+  const int margin = thickness + 2;
+  const cv::Rect region(cv::Point(static_cast<int>(std::floor(std::min(a.x, b.x))) - margin,
+                                  static_cast<int>(std::floor(std::min(a.y, b.y))) - margin),
+                        cv::Point(static_cast<int>(std::ceil(std::max(a.x, b.x))) + margin + 1,
+                                  static_cast<int>(std::ceil(std::max(a.y, b.y))) + margin + 1));
+  scene_->paperChanged(region);
 }
 
 void MujocoTwin::updateInk() {

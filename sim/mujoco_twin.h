@@ -5,6 +5,7 @@
 // hand camera rendered on request.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <random>
 #include <string>
@@ -54,6 +55,18 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   void recordMotorTorques(std::vector<double>* sink) { torque_sink_ = sink; }
   // The true pen tip position in the robot base frame, m.
   Eigen::Vector3d truePenTip() const;
+  // The hand camera's picture of this instant drawn beside the physics
+  // (served over ROS, a picture must not stall the robot's loop): the scene
+  // is taken now, the picture drawn in another thread while the simulation
+  // steps on. False while the previous one is still being drawn.
+  bool startLeftHandImage();
+  // The picture started last, once drawn (false before, and after it was
+  // taken).
+  bool takeLeftHandImage(CameraFrame& frame);
+  // Baxter's joint_command_timeout, s (non-positive values are ignored).
+  void setCommandTimeout(double seconds) {
+    if (seconds > 0) config_.command_timeout = seconds;
+  }
 
  private:
   struct Arm;
@@ -61,6 +74,8 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   void updateGravityModels();
   void updateInk();
   void inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double width);
+  void prepareCameraPicture();
+  cv::Mat drawCameraPicture();
 
   TwinConfig config_;
   std::unique_ptr<TwinScene> scene_;
@@ -82,6 +97,8 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   std::vector<ContactInterval> contacts_;
   bool in_contact_ = false;
   std::vector<double>* torque_sink_ = nullptr;
+  std::future<cv::Mat> camera_job_;
+  double camera_job_time_ = 0.0;
 };
 
 }  // namespace baxter

@@ -21,12 +21,19 @@ struct OffscreenRenderer::Impl {
   mjrContext context;
   cv::Mat rgb;
   cv::Mat bgr_flipped;
+  // The prepared picture.
+  const mjModel* model = nullptr;
+  CameraIntrinsics intrinsics;
+  int render_height = 0;
+  std::vector<int> uploads;  // textures to send before drawing
 
   void makeCurrent() {
     if (!OSMesaMakeCurrent(gl, window.data(), GL_UNSIGNED_BYTE, window_width, window_height)) {
       throw std::runtime_error("OSMesa: cannot make the rendering context current");
     }
   }
+  // A context must be current in one thread at a time.
+  void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 };
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(std::make_unique<Impl>()) {
@@ -48,6 +55,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(std::make_uni
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
     throw std::runtime_error("MuJoCo: the offscreen framebuffer is not available");
   }
+  impl_->release();
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -55,19 +63,27 @@ OffscreenRenderer::~OffscreenRenderer() {
     impl_->makeCurrent();
     mjr_freeContext(&impl_->context);
     mjv_freeScene(&impl_->scene);
+    impl_->release();
     OSMesaDestroyContext(impl_->gl);
   }
 }
 
 void OffscreenRenderer::uploadTexture(const mjModel* model, int texture_id) {
-  impl_->makeCurrent();
-  mjr_uploadTexture(model, &impl_->context, texture_id);
+  impl_->model = model;
+  for (int id : impl_->uploads)
+    if (id == texture_id) return;
+  impl_->uploads.push_back(texture_id);
 }
 
 void OffscreenRenderer::renderCamera(const mjModel* model, mjData* data, int camera_id,
                                      const CameraIntrinsics& intrinsics, cv::Mat& bgr) {
+  prepareCamera(model, data, camera_id, intrinsics);
+  drawPrepared(bgr);
+}
+
+void OffscreenRenderer::prepareCamera(const mjModel* model, mjData* data, int camera_id,
+                                      const CameraIntrinsics& intrinsics) {
   Impl& r = *impl_;
-  r.makeCurrent();
   // MuJoCo draws square pixels (the same focal length across and down). For
   // fx != fy the frame is drawn with focal length fx at a height scaled by
   // fx/fy, then stretched to the wanted height.
@@ -95,18 +111,32 @@ void OffscreenRenderer::renderCamera(const mjModel* model, mjData* data, int cam
     gl.frustum_bottom = static_cast<float>(center_y - half_height);
     gl.frustum_top = static_cast<float>(center_y + half_height);
   }
+  r.model = model;
+  r.intrinsics = intrinsics;
+  r.render_height = render_height;
+}
+
+void OffscreenRenderer::drawPrepared(cv::Mat& bgr) {
+  Impl& r = *impl_;
+  if (!r.model) throw std::runtime_error("OffscreenRenderer: nothing prepared to draw");
+  r.makeCurrent();
+  for (int texture : r.uploads) mjr_uploadTexture(r.model, &r.context, texture);
+  r.uploads.clear();
+  const int width = r.intrinsics.width;
+  const int render_height = r.render_height;
   const mjrRect viewport = {0, 0, width, render_height};
   mjr_render(viewport, &r.scene, &r.context);
   r.rgb.create(render_height, width, CV_8UC3);
   mjr_readPixels(r.rgb.data, nullptr, viewport, &r.context);
+  r.release();
   // OpenGL rows come bottom first.
   cv::cvtColor(r.rgb, r.bgr_flipped, cv::COLOR_RGB2BGR);
-  if (render_height == intrinsics.height) {
+  if (render_height == r.intrinsics.height) {
     cv::flip(r.bgr_flipped, bgr, 0);
   } else {
     cv::Mat flipped;
     cv::flip(r.bgr_flipped, flipped, 0);
-    cv::resize(flipped, bgr, cv::Size(width, intrinsics.height), 0, 0, cv::INTER_LINEAR);
+    cv::resize(flipped, bgr, cv::Size(width, r.intrinsics.height), 0, 0, cv::INTER_LINEAR);
   }
 }
 

@@ -25,7 +25,15 @@ class OffscreenRenderer {
   void renderCamera(const mjModel* model, mjData* data, int camera_id, const CameraIntrinsics& intrinsics,
                     cv::Mat& bgr);
 
-  // Sends a texture whose pixels changed in model->tex_rgb to the renderer.
+  // The same in two steps, so that the costly one can run in another thread
+  // while the simulation steps on: prepareCamera takes the scene of this
+  // instant from data (cheap, no OpenGL); drawPrepared draws it (any one
+  // thread at a time; the context is released afterwards).
+  void prepareCamera(const mjModel* model, mjData* data, int camera_id, const CameraIntrinsics& intrinsics);
+  void drawPrepared(cv::Mat& bgr);
+
+  // The pixels of a texture changed in model->tex_rgb: sent to the renderer
+  // before the next drawing (model->tex_rgb must not change until then).
   void uploadTexture(const mjModel* model, int texture_id);
 
  private:

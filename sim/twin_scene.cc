@@ -94,33 +94,55 @@ void TwinScene::paintPaper() {
     cv::circle(paper_, cv::Point(cvRound(centre.x * (1 << kShift)), cvRound(centre.y * (1 << kShift))),
                cvRound(radius_px * (1 << kShift)), cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA, kShift);
   }
-  paper_dirty_ = true;
+  paperChanged();
 }
 
-void TwinScene::paperChanged() { paper_dirty_ = true; }
+void TwinScene::paperChanged(const cv::Rect& region) {
+  const cv::Rect changed = region & cv::Rect(0, 0, paper_.cols, paper_.rows);
+  paper_dirty_ = paper_dirty_.empty() ? changed : (paper_dirty_ | changed);
+}
 
 OffscreenRenderer& TwinScene::renderer() {
   if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get());
-  if (paper_dirty_ && !paper_.empty()) {
+  if (!paper_dirty_.empty() && !paper_.empty()) {
     // MuJoCo lays a 2D texture on a box face in OpenGL's way, texture row 0
     // along the face's +y edge: the rows go in reversed. The render test
     // (camera_render.PaperTexturePixelsLandOnTheirSheetPoints) holds this.
+    // Only the changed rows and columns are converted.
     const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
+    const cv::Rect& d = paper_dirty_;
     cv::Mat rgb;
-    cv::cvtColor(paper_, rgb, cv::COLOR_BGR2RGB);
-    cv::flip(rgb, rgb, 0);
-    std::memcpy(model_->tex_rgb + model_->tex_adr[texture], rgb.data, rgb.total() * 3);
+    cv::cvtColor(paper_(d), rgb, cv::COLOR_BGR2RGB);
+    const int width = model_->tex_width[texture];
+    const int height = model_->tex_height[texture];
+    unsigned char* base = model_->tex_rgb + model_->tex_adr[texture];
+    for (int row = 0; row < d.height; ++row) {
+      const int texture_row = height - 1 - (d.y + row);
+      std::memcpy(base + (static_cast<size_t>(texture_row) * width + d.x) * 3, rgb.ptr(row),
+                  static_cast<size_t>(d.width) * 3);
+    }
     renderer_->uploadTexture(model_.get(), texture);
-    paper_dirty_ = false;
+    paper_dirty_ = cv::Rect();
   }
   return *renderer_;
 }
 
 cv::Mat TwinScene::renderLeftHandCamera() {
-  OffscreenRenderer& r = renderer();
+  prepareLeftHandCamera();
+  return drawPreparedCamera();
+}
+
+void TwinScene::prepareLeftHandCamera() {
+  renderer().prepareCamera(model_.get(), data_.get(),
+                           mujocoId(model_.get(), mjOBJ_CAMERA, kLeftHandCameraName),
+                           options_.mjcf.scene.left_hand_camera);
+}
+
+cv::Mat TwinScene::drawPreparedCamera() {
+  // Not renderer(): the paper is the simulation thread's.
+  if (!renderer_) throw std::runtime_error("TwinScene: no camera picture prepared");
   cv::Mat image;
-  r.renderCamera(model_.get(), data_.get(), mujocoId(model_.get(), mjOBJ_CAMERA, kLeftHandCameraName),
-                 options_.mjcf.scene.left_hand_camera, image);
+  renderer_->drawPrepared(image);
   return image;
 }
 

@@ -59,12 +59,20 @@ class TwinScene {
   // edge (most negative y), column 0 along its left edge, texture_px_per_mm
   // pixels per millimetre, BGR. Call paperChanged() after drawing into it.
   cv::Mat& paper() { return paper_; }
-  void paperChanged();
+  // The region of paper() that changed (default: all of it); only changed
+  // regions are sent to the renderer.
+  void paperChanged(const cv::Rect& region = cv::Rect(0, 0, 1 << 30, 1 << 30));
   // Pixel of the paper image that contains a sheet point (metres).
   cv::Point2d paperPixel(const Eigen::Vector2d& sheet_point) const;
 
   // Renders the left hand camera with the configured intrinsics (BGR).
   cv::Mat renderLeftHandCamera();
+  // The same in two steps (OffscreenRenderer::prepareCamera, drawPrepared):
+  // the scene of this instant, then the picture, which may be drawn in
+  // another thread while the simulation steps on. Nothing of the scene may
+  // be prepared or rendered again before the drawing is done.
+  void prepareLeftHandCamera();
+  cv::Mat drawPreparedCamera();
   // Renders the overview camera at the given size (BGR).
   cv::Mat renderOverview(int width, int height);
 
@@ -80,7 +88,7 @@ class TwinScene {
   MjModelPtr model_;
   MjDataPtr data_;
   cv::Mat paper_;
-  bool paper_dirty_ = true;
+  cv::Rect paper_dirty_;  // of paper_, not yet in the model's texture
   std::unique_ptr<OffscreenRenderer> renderer_;
 };
 

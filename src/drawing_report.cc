@@ -1,5 +1,7 @@
 #include "drawing_report.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +62,13 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["spurious_ink"] = drawn.spurious_ink;
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);
   m["planned_coverage"] = planned.coverage;
+  if (result.camera_after.image.empty()) {
+    // No picture of the drawing (the session stopped before it): nothing
+    // drawn can be measured.
+    for (const char* key :
+         {"match_expected_drawn", "chamfer_mm", "p95_distance_mm", "coverage", "spurious_ink"})
+      m[key] = nullptr;
+  }
   if (context.have_truth) {
     const Eigen::Isometry3d& truth = context.true_rMo;
     const Eigen::Isometry3d& estimate = result.sheet.rMo;
@@ -94,7 +103,13 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
 
 std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Scenario& scenario) {
   std::vector<std::string> violations;
+  // Only a simulation knows the true sheet: on the robot these bounds do not
+  // apply.
+  static const char* const truth_only[] = {"plane_position_error_mm", "plane_normal_error_deg"};
   for (const MetricBound& bound : scenario.bounds) {
+    const bool needs_truth =
+        std::find(std::begin(truth_only), std::end(truth_only), bound.metric) != std::end(truth_only);
+    if (needs_truth && !metrics.contains(bound.metric)) continue;
     if (!metrics.contains(bound.metric) || !metrics[bound.metric].is_number()) {
       violations.push_back(bound.metric + " is not available");
       continue;
@@ -275,7 +290,8 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
     writePicture(partial / "drawn_front_view.png", result.drawn_front_view);
     writePicture(partial / "camera_before.png", result.camera_before.image);
     writePicture(partial / "camera_after.png", result.camera_after.image);
-    writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
+    if (!context.strokes_svg.empty())
+      writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
     writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
     writeLog(partial / "log.csv", result.log, result.sheet.rMo);
     // The plots need no more points than they have pixels across.
@@ -291,6 +307,17 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
     }
     writeTextFileAtomically((partial / "metrics.json").string(), metrics.dump(2) + "\n");
     writeTextFileAtomically((partial / "report.html").string(), reportHtml(metrics, context, have_plots));
+    for (const auto& [name, source] : context.extra_files) {
+      fs::rename(source, partial / name, error);
+      if (error) {  // another file system: copy, then remove
+        error.clear();
+        fs::copy_file(source, partial / name, fs::copy_options::overwrite_existing, error);
+        if (error)
+          throw std::runtime_error(source + ": cannot move it into " + directory + " (" + error.message() +
+                                   ")");
+        fs::remove(source, error);
+      }
+    }
   } catch (...) {
     fs::remove_all(partial, error);
     throw;

@@ -19,6 +19,9 @@ struct RunContext {
   std::string strokes_svg;                      // the planned strokes as SVG
   std::map<std::string, std::string> versions;  // library -> version
   double wall_time_s = 0.0;
+  // Files made during the run that belong in the folder (name there ->
+  // where it is now): moved in with the rest.
+  std::map<std::string, std::string> extra_files;
   // Ground truth, when the backend is the twin.
   bool have_truth = false;
   Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();

@@ -19,7 +19,23 @@ PoseTarget penPose(const PenSample& sample, const Eigen::Isometry3d& rMo) {
   return target;
 }
 
+// The backend stopped the robot: the session ends where it is.
+struct RobotFault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace
+
+void DrawingSession::readChecked(RobotState& state) {
+  robot_.read(state);
+  if (state.fault) throw RobotFault(robot_.faultMessage());
+}
+
+void DrawingSession::waitChecked() {
+  robot_.waitForNextTick();
+  RobotState state;
+  readChecked(state);
+}
 
 DrawingSession::DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
                                const SimulationTruth* truth)
@@ -32,12 +48,13 @@ DrawingSession::DrawingSession(RobotBackend& robot, const RobotModel& model, Ses
 
 void DrawingSession::hold(double seconds) {
   RobotState state;
-  robot_.read(state);
+  readChecked(state);
+  const JointVector right = state.right.position;
   const int ticks = static_cast<int>(seconds / robot_.controlPeriod());
   for (int t = 0; t < ticks; ++t) {
     robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
-    robot_.write(ArmSide::kRight, {CommandMode::kPosition, state.right.position});
-    robot_.waitForNextTick();
+    robot_.write(ArmSide::kRight, {CommandMode::kPosition, right});
+    waitChecked();
   }
 }
 
@@ -45,7 +62,7 @@ void DrawingSession::moveRightArmTo(const JointVector& target,
                                     const std::function<void(const SessionProgress&)>& progress,
                                     const std::string& phase) {
   RobotState state;
-  robot_.read(state);
+  readChecked(state);
   const JointVector start = state.right.position;
   // A minimum-jerk joint move: a compliant arm lags behind abrupt starts.
   const double distance = (target - start).cwiseAbs().maxCoeff();
@@ -57,7 +74,7 @@ void DrawingSession::moveRightArmTo(const JointVector& target,
     const double s = u * u * u * (10 - 15 * u + 6 * u * u);
     robot_.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
     robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
-    robot_.waitForNextTick();
+    waitChecked();
     if (progress && t % 250 == 0) progress({phase, u, robot_.time()});
   }
   hold(config_.settle_time);
@@ -88,7 +105,7 @@ std::string DrawingSession::checkReach(const PenTrajectory& trajectory, const Ei
 
 void DrawingSession::penUpAndStop(const Eigen::Isometry3d& rMo) {
   RobotState state;
-  robot_.read(state);
+  readChecked(state);
   PoseTarget up;
   up.pose = rMo;
   up.pose.translation() = pen_chain_.tipPose(state.right.position).translation() - 0.05 * rMo.linear().col(2);
@@ -102,82 +119,114 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   SessionResult result;
   const double start_time = robot_.time();
   if (trajectory.samples.empty()) throw std::runtime_error("the pen trajectory is empty: nothing to draw");
-
-  // 1. The initial pose.
-  moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
-  // 2-3. The sheet from the hand camera.
-  if (progress) progress({"sheet estimation", 0.0, robot_.time()});
-  result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
-  result.camera_before = result.sheet.last_frame;
-  const Eigen::Isometry3d rMo = result.sheet.rMo;
-  // 4. Every point within reach, before any motion.
-  const std::string unreachable = checkReach(trajectory, rMo);
-  if (!unreachable.empty()) throw std::runtime_error(unreachable);
-
-  // 5. Above the first point, then the strokes.
-  const PoseSolution first =
-      solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
-  moveRightArmTo(first.q, progress, "approach");
-  RobotState state;
-  robot_.read(state);
-  controller.reset(state);
-  ControlInput input;
-  ControlOutput output;
-  input.rMo = rMo;
-  input.period = robot_.controlPeriod();
-  result.log.reserve(trajectory.samples.size());
-  const Eigen::Isometry3d oMr = rMo.inverse();
-  const double drawing_start = robot_.time();
-  const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
-  result.completed = true;
-  for (size_t i = 0; i < trajectory.samples.size(); ++i) {
-    const PenSample& sample = trajectory.samples[i];
-    robot_.read(input.state);
-    input.target = toRobotFrame(sample, rMo);
-    controller.update(input, output);
-    if (output.status != ControlStatus::kOk) {
-      result.completed = false;
-      std::ostringstream reason;
-      reason << "the " << controller.name() << " controller stopped the drawing at "
-             << robot_.time() - drawing_start << " s: " << statusName(output.status);
-      result.stop_reason = reason.str();
-      break;
+  double drawing_start = start_time;
+  bool drawing = false;
+  try {
+    // 1. The initial pose.
+    moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
+    // 2-3. The sheet from the hand camera.
+    if (progress) progress({"sheet estimation", 0.0, robot_.time()});
+    try {
+      result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+    } catch (const std::runtime_error&) {
+      RobotState state;
+      readChecked(state);  // a stopped robot explains a missing picture best
+      throw;
     }
-    robot_.write(ArmSide::kRight, output.command);
-    robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
-    robot_.waitForNextTick();
+    result.camera_before = result.sheet.last_frame;
+    const Eigen::Isometry3d rMo = result.sheet.rMo;
+    // 4. Every point within reach, before any motion.
+    const std::string unreachable = checkReach(trajectory, rMo);
+    if (!unreachable.empty()) throw std::runtime_error(unreachable);
 
-    SessionTick tick;
-    tick.time = input.state.time;
-    tick.q = input.state.right.position;
-    tick.dq = input.state.right.velocity;
-    tick.effort = input.state.right.effort;
-    tick.q_desired = output.desired_position;
-    tick.commanded_torque = output.commanded_torque;
-    tick.pen_position = input.state.endpoint.pose.translation();
-    tick.pen_reference = input.target.position;
-    tick.force_in_sheet = output.force_in_sheet;
-    tick.normal_force = output.normal_force;
-    tick.height_offset = output.height_offset;
-    tick.drawing = sample.drawing;
-    tick.stroke = sample.stroke;
-    tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
-    tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_force_min / 2;
-    result.log.push_back(tick);
-    if (progress && i % report_every == 0) {
-      progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
+    // 5. Above the first point, then the strokes.
+    const PoseSolution first =
+        solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
+    moveRightArmTo(first.q, progress, "approach");
+    RobotState state;
+    readChecked(state);
+    controller.reset(state);
+    ControlInput input;
+    ControlOutput output;
+    input.rMo = rMo;
+    input.period = robot_.controlPeriod();
+    result.log.reserve(trajectory.samples.size());
+    drawing_start = robot_.time();
+    drawing = true;
+    const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
+    result.completed = true;
+    for (size_t i = 0; i < trajectory.samples.size(); ++i) {
+      const PenSample& sample = trajectory.samples[i];
+      readChecked(input.state);
+      input.target = toRobotFrame(sample, rMo);
+      controller.update(input, output);
+      if (output.status != ControlStatus::kOk) {
+        result.completed = false;
+        std::ostringstream reason;
+        reason << "the " << controller.name() << " controller stopped the drawing at "
+               << robot_.time() - drawing_start << " s: " << statusName(output.status);
+        result.stop_reason = reason.str();
+        break;
+      }
+      robot_.write(ArmSide::kRight, output.command);
+      robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
+      robot_.waitForNextTick();
+
+      SessionTick tick;
+      tick.time = input.state.time;
+      tick.q = input.state.right.position;
+      tick.dq = input.state.right.velocity;
+      tick.effort = input.state.right.effort;
+      tick.q_desired = output.desired_position;
+      tick.commanded_torque = output.commanded_torque;
+      tick.pen_position = input.state.endpoint.pose.translation();
+      tick.pen_reference = input.target.position;
+      tick.force_in_sheet = output.force_in_sheet;
+      tick.normal_force = output.normal_force;
+      tick.height_offset = output.height_offset;
+      tick.drawing = sample.drawing;
+      tick.stroke = sample.stroke;
+      tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
+      tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_force_min / 2;
+      result.log.push_back(tick);
+      if (progress && i % report_every == 0) {
+        progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
+      }
     }
+    result.drawing_time_s = robot_.time() - drawing_start;
+    drawing = false;
+    if (!result.completed) penUpAndStop(rMo);
+
+    // 6. Back to the initial pose, and the picture of the drawing.
+    moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
+    if (!robot_.grabLeftHandImage(result.camera_after)) {
+      readChecked(state);
+      throw std::runtime_error("the hand camera gave no picture of the finished drawing");
+    }
+  } catch (const RobotFault& fault) {
+    // The backend has already stopped the robot; keep what was measured.
+    if (drawing) result.drawing_time_s = robot_.time() - drawing_start;
+    result.completed = false;
+    result.robot_fault = true;
+    result.stop_reason = std::string("the robot was stopped: ") + fault.what();
+    result.session_time_s = robot_.time() - start_time;
+    return result;
   }
-  result.drawing_time_s = robot_.time() - drawing_start;
-  if (!result.completed) penUpAndStop(rMo);
-
-  // 6. Back to the initial pose, and the picture of the drawing.
-  moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
-  robot_.grabLeftHandImage(result.camera_after);
   result.session_time_s = robot_.time() - start_time;
 
-  // 7. Expected (the reference), planned (the measured pen tip while
-  // drawing, eq. 28) and drawn (the camera) pictures, compared.
+  // 7. Expected, planned and drawn pictures, compared.
+  evaluate(result, trajectory, config_);
+  if (progress) progress({"done", 1.0, robot_.time()});
+  return result;
+}
+
+void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajectory,
+                              const SessionConfig& config) {
+  // Expected (the reference), planned (the measured pen tip while drawing,
+  // eq. 28) and drawn (the camera) pictures.
+  const Eigen::Isometry3d oMr = result.sheet.rMo.inverse();
+  result.expected_paths.clear();
+  result.planned_paths.clear();
   int stroke = -2;
   for (const PenSample& sample : trajectory.samples) {
     if (!sample.drawing) {
@@ -198,19 +247,18 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     stroke = tick.stroke;
     result.planned_paths.back().push_back((oMr * tick.pen_position).head<2>());
   }
-  const FrontView& view = config_.front_view;
-  result.expected = pathImage(result.expected_paths, view, config_.expected_stroke_width);
-  result.planned = pathImage(result.planned_paths, view, config_.expected_stroke_width);
+  const FrontView& view = config.front_view;
+  result.expected = pathImage(result.expected_paths, view, config.expected_stroke_width);
+  result.planned = pathImage(result.planned_paths, view, config.expected_stroke_width);
+  result.expected_vs_planned = compareDrawings(result.expected, result.planned, view);
+  if (result.camera_after.image.empty()) return;
   // The final picture's dots: the sheet has not moved since the estimate.
-  DotTracker tracker(config_.sheet_estimation.dots);
+  DotTracker tracker(config.sheet_estimation.dots);
   const std::array<Eigen::Vector2d, 4> dots =
       tracker.process(result.camera_after.image) == 4 ? tracker.dots() : result.sheet.dot_pixels;
   result.drawn_front_view = warpToFrontView(result.camera_after.image, dots, view);
-  result.drawn = drawnImage(result.drawn_front_view, view, config_.ink_threshold);
-  result.expected_vs_planned = compareDrawings(result.expected, result.planned, view);
+  result.drawn = drawnImage(result.drawn_front_view, view, config.ink_threshold);
   result.expected_vs_drawn = compareDrawings(result.expected, result.drawn, view);
-  if (progress) progress({"done", 1.0, robot_.time()});
-  return result;
 }
 
 }  // namespace baxter

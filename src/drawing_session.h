@@ -60,6 +60,9 @@ struct SessionProgress {
 struct SessionResult {
   bool completed = false;  // false: stopped early, see stop_reason
   std::string stop_reason;
+  // The backend stopped the robot (RobotState::fault): the session ended
+  // where it was, without the final picture and its evaluation.
+  bool robot_fault = false;
   SheetEstimate sheet;
   CameraFrame camera_before;
   CameraFrame camera_after;
@@ -87,6 +90,11 @@ class DrawingSession {
   SessionResult run(const PenTrajectory& trajectory, DrawingController& controller,
                     const std::function<void(const SessionProgress&)>& progress = {});
 
+  // Step 7 alone: the expected, planned (from the log) and drawn (from
+  // camera_after) pictures of a result and their comparisons. run() calls
+  // it; a report rebuilt from a recording calls it again.
+  static void evaluate(SessionResult& result, const PenTrajectory& trajectory, const SessionConfig& config);
+
   // The first sample of the trajectory that the right arm cannot reach with
   // the pen perpendicular to the sheet, as a message; empty when all can.
   std::string checkReach(const PenTrajectory& trajectory, const Eigen::Isometry3d& rMo) const;
@@ -96,6 +104,9 @@ class DrawingSession {
                       const std::string& phase);
   void hold(double seconds);
   void penUpAndStop(const Eigen::Isometry3d& rMo);
+  // Reads the state; throws RobotFault when the backend has stopped the robot.
+  void readChecked(RobotState& state);
+  void waitChecked();
 
   RobotBackend& robot_;
   const RobotModel& model_;

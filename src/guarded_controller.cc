@@ -25,16 +25,17 @@ PenForceEstimate::PenForceEstimate(const ArmChain& pen_chain, const ForceEstimat
   for (int i = 0; i < kArmJoints; ++i) joint_damping_[i] = chain_.joint(i).damping;
 }
 
-Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double period) {
+Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double dt) {
   const Eigen::Vector3d reported = state.endpoint.wrench.head<3>();
   if (!config_.compensate_arm_dynamics) return reported;
   const JointVector& q = state.right.position;
   const JointVector& dq = state.right.velocity;
-  if (period > 0) {
-    acceleration_ += filterShare(period, config_.filter_time_constant) *
-                     ((dq - previous_velocity_) / period - acceleration_);
+  if (dt > 0) {
+    acceleration_ +=
+        filterShare(dt, config_.filter_time_constant) * ((dq - previous_velocity_) / dt - acceleration_);
   }
   previous_velocity_ = dq;
+  previous_time_ = state.time;
   // The torques the arm spends on its own motion, read by a static estimate
   // as if the pen were pushed: through the same least-squares map.
   const JointVector own =
@@ -48,6 +49,7 @@ Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double pe
 
 void PenForceEstimate::reset(const RobotState& state) {
   previous_velocity_ = state.right.velocity;
+  previous_time_ = state.time;
   acceleration_.setZero();
   filtered_ = staticForce(state, 0.0);
   bias_ = config_.tare_while_pen_up ? filtered_ : Eigen::Vector3d::Zero();
@@ -56,7 +58,14 @@ void PenForceEstimate::reset(const RobotState& state) {
 
 void PenForceEstimate::update(const RobotState& state, const Eigen::Isometry3d& rMo, bool pen_up,
                               double period) {
-  filtered_ += filterShare(period, config_.filter_time_constant) * (staticForce(state, period) - filtered_);
+  // Measurements, not ticks: over ROS a tick may read the same joint state
+  // twice, or come after two. Whole ticks, so that a simulation, where every
+  // tick has its own state, computes exactly with the period.
+  const double ticks = std::round((state.time - previous_time_) / period);
+  measurement_step_ = ticks >= 1 ? ticks * period : 0.0;
+  if (measurement_step_ <= 0) return;
+  const double dt = measurement_step_;
+  filtered_ += filterShare(dt, config_.filter_time_constant) * (staticForce(state, dt) - filtered_);
   const bool still = state.endpoint.twist.head<3>().norm() < config_.tare_speed_max;
   if (config_.tare_while_pen_up && pen_up && still && (filtered_ - bias_).norm() < config_.tare_gate) {
     bias_ += filterShare(period, config_.tare_time_constant) * (filtered_ - bias_);

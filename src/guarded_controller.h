@@ -32,15 +32,23 @@ class PenForceEstimate {
   double pressingForce() const { return -force_in_sheet_.z(); }
   // N, the bias removed, base frame.
   const Eigen::Vector3d& bias() const { return bias_; }
+  // The time the last update moved on by, s: the ticks since the previous
+  // measurement times the period, 0 when the tick read the same measurement
+  // again (over ROS, joint states and ticks are not in step). Integrators
+  // driven by the estimate use it instead of the period.
+  double measurementStep() const { return measurement_step_; }
 
  private:
-  // N, the wrench estimate without the arm's own dynamic torques.
-  Eigen::Vector3d staticForce(const RobotState& state, double period);
+  // N, the wrench estimate without the arm's own dynamic torques; dt is the
+  // time since the previous measurement (0: the first).
+  Eigen::Vector3d staticForce(const RobotState& state, double dt);
 
   const ArmChain& chain_;
   ForceEstimateConfig config_;
   JointVector joint_damping_;                            // N·m·s/rad, the URDF's
   JointVector previous_velocity_ = JointVector::Zero();  // rad/s
+  double previous_time_ = 0.0;                           // s, of the measurement previous_velocity_ came from
+  double measurement_step_ = 0.0;                        // s
   JointVector acceleration_ = JointVector::Zero();       // rad/s^2, filtered
   Eigen::Vector3d filtered_ = Eigen::Vector3d::Zero();   // base frame
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();

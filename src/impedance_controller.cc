@@ -39,6 +39,7 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
                                               ControlOutput& output) noexcept {
   const ImpedanceConfig& c = config().impedance;
   const double dt = input.period;
+  const double dt_force = force.measurementStep();  // the force loop integrates measurements
   const bool pen_up = !input.target.drawing;
   const double pressing = force.pressingForce();
 
@@ -65,7 +66,8 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
     }
     in_contact_ = false;
     // A pen that touches while it should be up is lifted.
-    if (pressing > c.contact_force) offset_ -= c.force_integral_speed * (pressing - c.contact_force) * dt;
+    if (pressing > c.contact_force)
+      offset_ -= c.force_integral_speed * (pressing - c.contact_force) * dt_force;
   } else {
     if (!in_contact_ && pressing > c.contact_detection_force) {
       // Landed: the landing's lead would press on top of the set-point.
@@ -75,8 +77,8 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
       in_contact_ = false;
     }
     if (in_contact_) {
-      offset_ = std::clamp(offset_ + c.force_integral_speed * (c.contact_force - pressing) * dt, depth - lead,
-                           depth + lead);
+      offset_ = std::clamp(offset_ + c.force_integral_speed * (c.contact_force - pressing) * dt_force,
+                           depth - lead, depth + lead);
       surface_depth_ = depth;
     } else {
       offset_ = std::min(offset_ + c.landing_speed * dt, depth + lead);

@@ -44,6 +44,9 @@ struct EndpointState {
 struct RobotState {
   double time = 0.0;  // s
   bool enabled = true;
+  // The backend has stopped the robot (stale states, a silent camera, the
+  // robot disabled, Ctrl-C...): nothing more is sent; faultMessage() says why.
+  bool fault = false;
   ArmJointState left;
   ArmJointState right;
   EndpointState endpoint;  // of the drawing (right) arm's pen tip
@@ -92,6 +95,17 @@ class RobotBackend {
   virtual double controlPeriod() const = 0;
   // What this backend is ("MuJoCo twin", "Baxter over ROS at ...").
   virtual std::string description() const = 0;
+  // Why the backend stopped the robot (RobotState::fault); empty while it
+  // runs.
+  virtual std::string faultMessage() const { return {}; }
 };
+
+// The end point state as the robot's software estimates it from one arm's
+// joint state and its own gravity model (N·m): the pose and twist of the
+// chain's tip, and the wrench the environment applies on the tip, what the
+// measured efforts leave over after gravity, through the Jacobian (damped
+// least squares).
+EndpointState estimateEndpoint(const ArmChain& chain, const ArmJointState& joints,
+                               const JointVector& gravity);
 
 }  // namespace baxter

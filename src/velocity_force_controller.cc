@@ -33,7 +33,7 @@ ControlStatus VelocityForceController::computeLaw(const ControlInput& input, con
   if (pen_up && !adapt.keep_offset_between_strokes) {
     offset_ = 0.0;
   } else {
-    offset_ = adaptHeightOffset(offset_, force.pressingForce(), adapt, pen_up, input.period);
+    offset_ = adaptHeightOffset(offset_, force.pressingForce(), adapt, pen_up, force.measurementStep());
   }
   // The adapted reference; its feed-forward velocity (eq. 24) includes the
   // shift, since x_{t+1} - x_t is the adapted reference's own step.

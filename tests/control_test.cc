@@ -11,6 +11,7 @@
 #include <new>
 
 #include "control_support.h"
+#include "guarded_controller.h"
 #include "joint_poses.h"
 #include "model_files.h"
 #include "mujoco_twin.h"
@@ -167,10 +168,33 @@ TEST_P(GuardTest, APressingForceAboveTheLimitIsASafeStop) {
   pressed.state.endpoint.wrench.head<3>() += -25.0 * kNominalSheet.linear().col(2);
   ControlStatus status = ControlStatus::kOk;
   for (int t = 0; t < 20 && status == ControlStatus::kOk; ++t) {
+    pressed.state.time += pressed.period;  // a new measurement every tick
     controller_->update(pressed, output_);
     status = output_.status;
   }
   EXPECT_EQ(status, ControlStatus::kPenForceLimit);
+}
+
+TEST_P(GuardTest, TheForceEstimateMovesWithMeasurementsNotTicks) {
+  // Over ROS a tick may read the same joint state again, or come after two:
+  // the estimate integrates the time between measurements.
+  ControlInput pressed = input_;
+  pressed.state.endpoint.wrench.head<3>() += -2.0 * kNominalSheet.linear().col(2);
+  const ArmChain chain = chain_;
+  PenForceEstimate estimate(chain, ForceEstimateConfig{});
+  estimate.reset(input_.state);
+  pressed.state.time += pressed.period;
+  estimate.update(pressed.state, pressed.rMo, false, pressed.period);
+  EXPECT_DOUBLE_EQ(estimate.measurementStep(), pressed.period);
+  const double once = estimate.pressingForce();
+  EXPECT_GT(once, 0.0);
+  estimate.update(pressed.state, pressed.rMo, false, pressed.period);  // the same measurement
+  EXPECT_EQ(estimate.measurementStep(), 0.0);
+  EXPECT_EQ(estimate.pressingForce(), once);
+  pressed.state.time += 2 * pressed.period;  // one measurement missed
+  estimate.update(pressed.state, pressed.rMo, false, pressed.period);
+  EXPECT_NEAR(estimate.measurementStep(), 2 * pressed.period, 1e-12);
+  EXPECT_GT(estimate.pressingForce(), once);
 }
 
 TEST_P(GuardTest, AnUnreachableTargetIsReportedWithBoundedCommands) {
