@@ -27,7 +27,12 @@ foreach(source IN LISTS test_sources)
   if(content MATCHES "#include \"(mujoco_|twin_|mjcf_|offscreen_)")
     set(needs_twin TRUE)
   endif()
-  if(needs_twin AND NOT BAXTER_WITH_MUJOCO)
+  # ROS tests: Baxter's messages, the backend, the twin served over ROS.
+  set(needs_ros FALSE)
+  if(content MATCHES "#include [<\"](ros_|baxter_core_msgs/)")
+    set(needs_ros TRUE)
+  endif()
+  if((needs_twin AND NOT BAXTER_WITH_MUJOCO) OR (needs_ros AND NOT BAXTER_WITH_ROS))
     continue()
   endif()
   add_executable(${name} ${source})
@@ -37,7 +42,19 @@ foreach(source IN LISTS test_sources)
   else()
     target_link_libraries(${name} PRIVATE baxter_core GTest::gtest_main)
   endif()
-  gtest_discover_tests(${name} TEST_PREFIX "${topic}." DISCOVERY_TIMEOUT 60)
+  set(properties)
+  if(needs_ros)
+    target_link_libraries(${name} PRIVATE baxter_hw baxter_core_msgs)
+    target_compile_definitions(${name} PRIVATE BAXTER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                               BAXTER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/ros_tests"
+                                               BAXTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    # The ones that run the robot's loop in real time run alone: a loaded
+    # machine is not what they measure.
+    if(content MATCHES "ChildProcess")
+      set(properties PROPERTIES RUN_SERIAL TRUE)
+    endif()
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${topic}." DISCOVERY_TIMEOUT 60 ${properties})
 endforeach()
 
 # Scenario regression: the thesis's drawings at fixed seeds, each run through

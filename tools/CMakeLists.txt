@@ -16,6 +16,13 @@ if(BAXTER_WITH_MUJOCO)
 
   add_executable(baxter-bench baxter_bench.cc draw_run.cc)
   target_link_libraries(baxter-bench PRIVATE baxter_sim nlohmann_json::nlohmann_json)
+  # With the ROS backend: `run --backend ros`, `report BAG`, the ROS round trip.
+  if(BAXTER_WITH_ROS)
+    foreach(program baxter-draw baxter-bench)
+      target_link_libraries(${program} PRIVATE baxter_hw)
+      target_compile_definitions(${program} PRIVATE BAXTER_HAVE_ROS)
+    endforeach()
+  endif()
 
   # The generated models, for MuJoCo's viewer and for inspection; rebuilt
   # whenever the URDF, the poses or the generator change.

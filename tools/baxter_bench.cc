@@ -19,6 +19,9 @@
 #include "sheet_pose.h"
 #include "stroke_extraction.h"
 #include "twin_scene.h"
+#ifdef BAXTER_HAVE_ROS
+#include "ros_bench.h"
+#endif
 
 namespace {
 
@@ -262,7 +265,12 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object");
   app.add_option("--sim-seconds", seconds, "simulated time for the stepping figure")->capture_default_str();
   app.add_option("--frames", frames, "frames for the rendering figure")->capture_default_str();
+  bool ros_echo = false;
+  app.add_flag("--ros-echo", ros_echo, "(internal) the echo node of the ROS round trip")->group("");
   CLI11_PARSE(app, argc, argv);
+#ifdef BAXTER_HAVE_ROS
+  if (ros_echo) return baxter::runRosEcho();
+#endif
   try {
     nlohmann::json figures = measureStrokeExtraction(7);
     baxter::TwinScene scene;
@@ -296,6 +304,19 @@ int main(int argc, char** argv) {
       figures["smiley_wall_s"] = secondsSince(start);
       std::filesystem::remove_all(run.out_dir);
     }
+#ifdef BAXTER_HAVE_ROS
+    {
+      // Joint state out, joint command back, through ROS on loopback, at the
+      // control rate (another process answers, as the robot would).
+      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+      const baxter::RosRoundTrip trip = baxter::measureRosRoundTrip(self, "--ros-echo", 2500, 500.0);
+      figures["ros_roundtrip_ms"] = trip.median_ms;
+      figures["ros_roundtrip_p99_ms"] = trip.p99_ms;
+      figures["ros_roundtrip_max_ms"] = trip.max_ms;
+      figures["ros_roundtrip_answered"] = trip.sent ? static_cast<double>(trip.received) / trip.sent : 0.0;
+      figures["ros_master"] = trip.private_master ? "private rosmaster on loopback" : trip.master;
+    }
+#endif
     if (json) {
       std::cout << figures.dump() << "\n";
     } else {

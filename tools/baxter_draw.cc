@@ -213,6 +213,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sim", "ros"}))
       ->capture_default_str();
   run->add_flag("--quiet", ro.quiet, "no progress line");
+  run->add_flag("--yes", ro.yes, "ros: the robot may move without asking (otherwise asked on the terminal)");
+  run->add_flag("--dry-run", ro.dry_run, "ros: everything but sending commands (the robot does not move)");
+  run->add_option("--master", ro.master_uri, "ros: the ROS master URI, instead of ROS_MASTER_URI");
+
+  std::string report_bag, report_out;
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "Rebuild a robot drawing's pictures, log, plots, metrics.json and report.html from the bag its run\n"
+      "recorded (OUT/run.bag of `run --backend ros`).");
+  report->add_option("BAG", report_bag, "the run's bag")->required()->check(CLI::ExistingFile);
+  report->add_option("--out", report_out, "output folder")->required();
 
   std::vector<std::string> compare_scenarios;
   int compare_runs = 3;
@@ -240,9 +251,14 @@ int main(int argc, char** argv) {
       if (ro.out_dir.empty()) ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
       const baxter::RunOutcome outcome = baxter::runScenario(ro);
       const auto& m = outcome.metrics;
-      std::cout << ro.out_dir << "/report.html: chamfer " << m.value("chamfer_mm", -1.0) << " mm, coverage "
-                << m.value("coverage", 0.0) << ", match " << m.value("match_expected_drawn", -1.0)
-                << ", force in band " << m.value("pen_force_in_band_fraction", 0.0) << ", "
+      std::cout << ro.out_dir << "/report.html: ";
+      if (m["chamfer_mm"].is_number()) {
+        std::cout << "chamfer " << m["chamfer_mm"].get<double>() << " mm, coverage "
+                  << m.value("coverage", 0.0) << ", match " << m.value("match_expected_drawn", -1.0) << ", ";
+      } else {
+        std::cout << "no picture of the drawing, ";
+      }
+      std::cout << "force in band " << m.value("pen_force_in_band_fraction", 0.0) << ", "
                 << m.value("sim_time_s", 0.0) << " s robot time in " << m.value("wall_time_s", 0.0) << " s\n";
       if (!m.value("completed", false)) {
         std::cerr << "baxter-draw: " << m.value("stop_reason", std::string("stopped early")) << "\n";
@@ -250,6 +266,14 @@ int main(int argc, char** argv) {
       }
       for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
       return outcome.violations.empty() ? 0 : 2;
+    }
+    if (report->parsed()) {
+      const baxter::RunOutcome outcome = baxter::reportFromBag(report_bag, report_out);
+      const auto& m = outcome.metrics;
+      std::cout << report_out << "/report.html: chamfer " << m.value("chamfer_mm", -1.0) << " mm, coverage "
+                << m.value("coverage", 0.0) << ", " << m.value("sim_time_s", 0.0) << " s robot time"
+                << (m.value("completed", false) ? "" : " (the drawing stopped early)") << "\n";
+      return 0;
     }
     if (compare->parsed()) {
       const std::string self = std::filesystem::canonical("/proc/self/exe").string();

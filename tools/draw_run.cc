@@ -16,7 +16,12 @@
 
 #include "controller_factory.h"
 #include "drawing_report.h"
+#include "model_files.h"
 #include "mujoco_twin.h"
+#ifdef BAXTER_HAVE_ROS
+#include "ros_backend.h"
+#include "ros_recording.h"
+#endif
 #include "stroke_files.h"
 #include "text_file.h"
 
@@ -115,20 +120,144 @@ void checkWritable(const std::string& directory) {
 
 }  // namespace
 
-RunOutcome runScenario(const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  if (options.backend != "sim") {
-    throw std::runtime_error(
-        "--backend " + options.backend +
-        ": this build has only the simulation backend (the ROS backend is not built yet)");
-  }
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The session's settings for a scenario on a robot whose poses are known.
+SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
+  SessionConfig config;
+  config.initial_pose = poses.get(scenario.twin.initial_pose);
+  config.sheet = scenario.twin.scene.sheet;
+  config.contact_force_min = scenario.controller.velocity.contact_force_min;
+  config.contact_force_max = scenario.controller.velocity.contact_force_max;
+  return config;
+}
+
+std::map<std::string, std::string> libraryVersions() {
+  std::map<std::string, std::string> versions{
+      {"opencv", CV_VERSION},
+      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
+                   std::to_string(VISP_VERSION_PATCH)}};
+  versions["mujoco"] = mujocoVersion();
+  return versions;
+}
+
+Scenario loadRunScenario(const RunOptions& options) {
   Scenario scenario = loadScenario(options.scenario_path);
   if (options.seed) {
     scenario.twin.seed = static_cast<std::uint64_t>(*options.seed);
     scenario.effective["seed"] = *options.seed;
   }
+  return scenario;
+}
+
+#ifdef BAXTER_HAVE_ROS
+// Asks the person at the robot; refuses without a terminal.
+void confirmMotion(const RunOptions& options, const Scenario& scenario, const RosBaxter& robot) {
+  if (options.yes || options.dry_run) return;
+  if (!isatty(fileno(stdin))) {
+    throw std::runtime_error(
+        "the robot would move, and nobody confirmed it: pass --yes, or run on a terminal to be asked");
+  }
+  std::cerr << "baxter-draw: " << robot.description()
+            << " will move both arms to their drawing pose and draw '" << scenario.name
+            << "' with the right arm. Is the space around the robot clear? Type yes: " << std::flush;
+  std::string answer;
+  std::getline(std::cin, answer);
+  if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
+}
+
+RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
+                    std::map<std::string, double>& phases, Clock::time_point wall_start, const fs::path& bag,
+                    std::unique_ptr<RosBaxter>& robot);
+
+RunOutcome runOnRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
+                    std::map<std::string, double>& phases, Clock::time_point wall_start) {
+  const fs::path out(options.out_dir);
+  const fs::path bag = (out.has_parent_path() ? out.parent_path() : fs::path(".")) /
+                       (out.filename().string() + ".recording-" + std::to_string(getpid()) + ".bag");
+  RosBackendOptions ros_options;
+  ros_options.master_uri = options.master_uri;
+  ros_options.dry_run = options.dry_run;
+  ros_options.control_period = scenario.twin.control_period;
+  ros_options.bag_path = bag.string();
+  const auto connect_start = Clock::now();
+  std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros_options);
+  phases["connect"] = std::chrono::duration<double>(Clock::now() - connect_start).count();
+  try {
+    return driveRos(options, scenario, plan, phases, wall_start, bag, robot);
+  } catch (const std::exception& e) {
+    robot.reset();  // the robot stopped, the bag closed
+    std::error_code error;
+    if (fs::exists(bag, error))
+      throw std::runtime_error(std::string(e.what()) + " (the recording is in " + bag.string() + ")");
+    throw;
+  }
+}
+
+RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
+                    std::map<std::string, double>& phases, Clock::time_point wall_start, const fs::path& bag,
+                    std::unique_ptr<RosBaxter>& robot) {
+  if (!options.quiet) {
+    std::cerr << "baxter-draw: connected to " << robot->description() << "; model from "
+              << robot->modelSource() << "\n";
+  }
+  confirmMotion(options, scenario, *robot);
+  if (!options.dry_run) robot->enable();
+  const RobotModel& model = robot->model();
+  std::unique_ptr<DrawingController> controller =
+      makeController(scenario.controller, model.armChain("base", "right_pen_tip"));
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  DrawingSession session(*robot, model, sessionConfig(scenario, poses));
+  ProgressLine progress(options.quiet);
+  const auto lap = Clock::now();
+  const SessionResult result = session.run(plan.trajectory, *controller, std::ref(progress));
+  phases["session"] = std::chrono::duration<double>(Clock::now() - lap).count();
+  robot->exitControlMode();
+  const std::string effective = effectiveScenarioText(scenario);
+  robot->recordSession(effective, plan.trajectory, result);
+
+  RunContext context;
+  context.scenario = &scenario;
+  context.effective_scenario = effective;
+  context.strokes_svg = strokesSvg(plan.strokes, scenario.twin.scene.sheet);
+  context.versions = libraryVersions();
+  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  context.extra_files["run.bag"] = bag.string();
+  RunOutcome outcome;
+  outcome.metrics = drawingMetrics(result, context);
+  outcome.violations = boundViolations(outcome.metrics, scenario);
+  const RosLoopFigures loop = robot->loopFigures();
+  outcome.metrics["backend"] = robot->description();
+  outcome.metrics["ros_ticks"] = loop.ticks;
+  outcome.metrics["ros_missed_ticks"] = loop.missed_ticks;
+  outcome.metrics["ros_max_tick_gap_ms"] = loop.max_tick_gap_ms;
+  outcome.metrics["ros_max_state_age_ms"] = loop.max_state_age_ms;
+  outcome.metrics["ros_realtime_scheduling"] = loop.realtime;
+  for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
+  robot.reset();  // closes the bag
+  writeRunOutputs(options.out_dir, result, outcome.metrics, context);
+  return outcome;
+}
+#endif
+
+}  // namespace
+
+RunOutcome runScenario(const RunOptions& options) {
+  const auto wall_start = Clock::now();
+  if (options.backend != "sim" && options.backend != "ros") {
+    throw std::runtime_error("--backend " + options.backend + ": not a backend (sim or ros)");
+  }
+#ifndef BAXTER_HAVE_ROS
+  if (options.backend == "ros") {
+    throw std::runtime_error(
+        "--backend ros: this build has no ROS backend (roscpp was not found when it was configured; "
+        "tools/install-dependencies.sh installs it, then rebuild)");
+  }
+#endif
+  Scenario scenario = loadRunScenario(options);
   checkWritable(options.out_dir);
-  using Clock = std::chrono::steady_clock;
   auto lap = Clock::now();
   std::map<std::string, double> phases;
   auto mark = [&](const std::string& phase) {
@@ -138,19 +267,17 @@ RunOutcome runScenario(const RunOptions& options) {
   };
   const StrokePlan plan = planStrokes(strokeInput(scenario), strokePlanConfig(scenario));
   for (const std::string& note : plan.notes) std::cerr << "note: " << note << "\n";
-
   mark("plan_strokes");
+#ifdef BAXTER_HAVE_ROS
+  if (options.backend == "ros") return runOnRos(options, scenario, plan, phases, wall_start);
+#endif
+
   MujocoTwin twin(scenario.twin);
   mark("build_twin");
   const RobotModel& model = twin.scene().robot();
   std::unique_ptr<DrawingController> controller =
       makeController(scenario.controller, model.armChain("base", "right_pen_tip"));
-  SessionConfig session_config;
-  session_config.initial_pose = twin.scene().poses().get(scenario.twin.initial_pose);
-  session_config.sheet = scenario.twin.scene.sheet;
-  session_config.contact_force_min = scenario.controller.velocity.contact_force_min;
-  session_config.contact_force_max = scenario.controller.velocity.contact_force_max;
-  DrawingSession session(twin, model, session_config, &twin);
+  DrawingSession session(twin, model, sessionConfig(scenario, twin.scene().poses()), &twin);
   ProgressLine progress(options.quiet);
   const SessionResult result = session.run(plan.trajectory, *controller, std::ref(progress));
   mark("session");
@@ -159,20 +286,64 @@ RunOutcome runScenario(const RunOptions& options) {
   context.scenario = &scenario;
   context.effective_scenario = effectiveScenarioText(scenario);
   context.strokes_svg = strokesSvg(plan.strokes, scenario.twin.scene.sheet);
-  context.versions = {{"mujoco", mujocoVersion()},
-                      {"opencv", CV_VERSION},
-                      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) +
-                                   "." + std::to_string(VISP_VERSION_PATCH)}};
+  context.versions = libraryVersions();
   context.have_truth = true;
   context.true_rMo = twin.trueSheetPose();
-  context.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   RunOutcome outcome;
   outcome.metrics = drawingMetrics(result, context);
   outcome.violations = boundViolations(outcome.metrics, scenario);
+  outcome.metrics["backend"] = twin.description();
   for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
   writeRunOutputs(options.out_dir, result, outcome.metrics, context);
   return outcome;
 }
+
+#ifdef BAXTER_HAVE_ROS
+RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir) {
+  const auto wall_start = Clock::now();
+  RecordedSession record = readSessionRecord(bag_path);
+  checkWritable(out_dir);
+  // The scenario as it was run, from the bag.
+  const fs::path scenario_file =
+      fs::temp_directory_path() / ("baxter-draw-report-" + std::to_string(getpid()) + ".yaml");
+  writeTextFileAtomically(scenario_file.string(), record.scenario_yaml);
+  Scenario scenario;
+  try {
+    scenario = loadScenario(scenario_file.string());
+  } catch (const std::exception& e) {
+    fs::remove(scenario_file);
+    throw std::runtime_error(bag_path + ": the recorded scenario does not load: " + e.what());
+  }
+  fs::remove(scenario_file);
+  scenario.file = bag_path;
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  DrawingSession::evaluate(record.result, record.trajectory, sessionConfig(scenario, poses));
+  RunContext context;
+  context.scenario = &scenario;
+  context.effective_scenario = record.scenario_yaml;
+  context.versions = libraryVersions();
+  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  RunOutcome outcome;
+  outcome.metrics = drawingMetrics(record.result, context);
+  outcome.metrics["real_time_factor"] = 1.0;  // a recording of a real-time run
+  outcome.metrics["wall_time_s"] = record.result.session_time_s;
+  outcome.metrics["report_from"] = bag_path;
+  nlohmann::json counts;
+  for (const auto& [topic, count] : record.topic_counts) counts[topic] = count;
+  outcome.metrics["recorded_messages"] = counts;
+  outcome.violations = boundViolations(outcome.metrics, scenario);
+  writeRunOutputs(out_dir, record.result, outcome.metrics, context);
+  return outcome;
+}
+#else
+RunOutcome reportFromBag(const std::string& bag_path, const std::string&) {
+  throw std::runtime_error(
+      bag_path +
+      ": this build has no ROS backend, and bags need it (roscpp and rosbag were not found when "
+      "it was configured; tools/install-dependencies.sh installs them, then rebuild)");
+}
+#endif
 
 }  // namespace baxter
 

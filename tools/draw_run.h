@@ -23,7 +23,10 @@ struct RunOptions {
   std::string out_dir;
   std::optional<int> seed;
   std::string backend = "sim";
-  bool quiet = false;  // no progress line
+  bool quiet = false;      // no progress line
+  bool yes = false;        // the robot may move without asking
+  bool dry_run = false;    // ROS: everything but sending commands
+  std::string master_uri;  // ROS: instead of ROS_MASTER_URI
 };
 
 // Everything a run produced, for the command and for compare.
@@ -35,6 +38,11 @@ struct RunOutcome {
 // Runs one scenario and writes its outputs; throws std::runtime_error with
 // one line on any error.
 RunOutcome runScenario(const RunOptions& options);
+
+// The report command: the pictures, plots, metrics and report of a drawing
+// recorded on the robot (run.bag of a ROS run), into out_dir. Only in a
+// build with the ROS backend.
+RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir);
 
 // The compare command: a matrix of scenarios, each run several times with
 // its own seed in parallel processes, aggregated into compare.md,

@@ -1,0 +1,2 @@
+string[] names
+EndpointState[] states

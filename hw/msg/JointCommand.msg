@@ -1,0 +1,10 @@
+# A command for one arm in one of Baxter's control modes, published on
+# /robot/limb/<side>/joint_command faster than the command timeout.
+int32 mode
+float64[] command
+string[]  names
+
+int32 POSITION_MODE=1
+int32 VELOCITY_MODE=2
+int32 TORQUE_MODE=3
+int32 RAW_POSITION_MODE=4

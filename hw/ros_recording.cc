@@ -1,0 +1,269 @@
+#include "ros_recording.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <std_msgs/String.h>
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "ros_conversions.h"
+
+namespace baxter {
+
+const char* const kRecordedScenarioTopic = "/baxter_draw/scenario";
+const char* const kRecordedTrajectoryTopic = "/baxter_draw/trajectory";
+const char* const kRecordedTicksTopic = "/baxter_draw/ticks";
+const char* const kRecordedSheetTopic = "/baxter_draw/sheet";
+const char* const kRecordedOutcomeTopic = "/baxter_draw/outcome";
+
+namespace {
+
+const char* const kCameraBeforeTopic = "/baxter_draw/camera_before";
+const char* const kCameraAfterTopic = "/baxter_draw/camera_after";
+const char* const kCameraBeforeInfoTopic = "/baxter_draw/camera_before_info";
+const char* const kCameraAfterInfoTopic = "/baxter_draw/camera_after_info";
+
+// Column names of the rows, so that a bag read by other tools explains
+// itself.
+const std::vector<std::string>& trajectoryColumns() {
+  static const std::vector<std::string> columns{"time", "x", "y", "z", "vx", "vy", "vz", "drawing", "stroke"};
+  return columns;
+}
+
+std::vector<std::string> tickColumns() {
+  std::vector<std::string> c{"time"};
+  for (const char* group : {"q", "q_desired", "dq", "effort", "commanded_torque"}) {
+    for (int j = 0; j < kArmJoints; ++j) c.push_back(std::string(group) + std::to_string(j));
+  }
+  for (const char* group : {"pen_position", "pen_reference", "force_in_sheet"}) {
+    for (const char* axis : {"x", "y", "z"}) c.push_back(std::string(group) + "_" + axis);
+  }
+  for (const char* name : {"normal_force", "true_force", "height_offset", "drawing", "contact", "stroke"}) {
+    c.push_back(name);
+  }
+  return c;
+}
+
+std_msgs::Float64MultiArray table(const std::vector<std::string>& columns, size_t rows) {
+  std_msgs::Float64MultiArray m;
+  m.layout.dim.resize(2);
+  m.layout.dim[0].label = "rows";
+  m.layout.dim[0].size = static_cast<std::uint32_t>(rows);
+  m.layout.dim[0].stride = static_cast<std::uint32_t>(rows * columns.size());
+  std::string names;
+  for (const std::string& c : columns) names += (names.empty() ? "" : " ") + c;
+  m.layout.dim[1].label = names;
+  m.layout.dim[1].size = static_cast<std::uint32_t>(columns.size());
+  m.layout.dim[1].stride = static_cast<std::uint32_t>(columns.size());
+  m.data.reserve(rows * columns.size());
+  return m;
+}
+
+void appendPose(std::vector<double>& data, const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix4d& m = pose.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) data.push_back(m(r, c));
+}
+
+Eigen::Isometry3d readPose(const std::vector<double>& data, size_t& at) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = data.at(at++);
+  Eigen::Isometry3d pose;
+  pose.matrix() = m;
+  return pose;
+}
+
+void writeFrame(rosbag::Bag& bag, const ros::Time& time, const char* image_topic, const char* info_topic,
+                const CameraFrame& frame) {
+  if (frame.image.empty()) return;
+  sensor_msgs::Image image;
+  bgrToImage(frame.image, image);
+  image.header.stamp = time;
+  image.header.frame_id = "left_hand_camera";
+  bag.write(image_topic, time, image);
+  sensor_msgs::CameraInfo info;
+  cameraInfoFromIntrinsics(frame.intrinsics, info);
+  info.header = image.header;
+  bag.write(info_topic, time, info);
+}
+
+}  // namespace
+
+void writeSessionRecord(rosbag::Bag& bag, double stamp, const std::string& scenario_yaml,
+                        const PenTrajectory& trajectory, const SessionResult& result) {
+  const ros::Time time(stamp);
+  std_msgs::String scenario;
+  scenario.data = scenario_yaml;
+  bag.write(kRecordedScenarioTopic, time, scenario);
+
+  std_msgs::Float64MultiArray samples = table(trajectoryColumns(), trajectory.samples.size());
+  for (const PenSample& s : trajectory.samples) {
+    samples.data.insert(samples.data.end(), {s.time, s.position.x(), s.position.y(), s.position.z(),
+                                             s.velocity.x(), s.velocity.y(), s.velocity.z(),
+                                             s.drawing ? 1.0 : 0.0, static_cast<double>(s.stroke)});
+  }
+  bag.write(kRecordedTrajectoryTopic, time, samples);
+
+  const std::vector<std::string> columns = tickColumns();
+  std_msgs::Float64MultiArray ticks = table(columns, result.log.size());
+  for (const SessionTick& t : result.log) {
+    auto& d = ticks.data;
+    d.push_back(t.time);
+    for (const JointVector* v : {&t.q, &t.q_desired, &t.dq, &t.effort, &t.commanded_torque}) {
+      d.insert(d.end(), v->data(), v->data() + kArmJoints);
+    }
+    for (const Eigen::Vector3d* v : {&t.pen_position, &t.pen_reference, &t.force_in_sheet}) {
+      d.insert(d.end(), v->data(), v->data() + 3);
+    }
+    d.insert(d.end(), {t.normal_force, t.true_force, t.height_offset, t.drawing ? 1.0 : 0.0,
+                       t.contact ? 1.0 : 0.0, static_cast<double>(t.stroke)});
+  }
+  bag.write(kRecordedTicksTopic, time, ticks);
+
+  std_msgs::Float64MultiArray sheet;
+  sheet.layout.dim.resize(1);
+  sheet.layout.dim[0].label = "rMo(16) cMo(16) rMc(16) residual_px frames dot_pixels(8)";
+  appendPose(sheet.data, result.sheet.rMo);
+  appendPose(sheet.data, result.sheet.cMo);
+  appendPose(sheet.data, result.sheet.rMc);
+  sheet.data.push_back(result.sheet.residual_px);
+  sheet.data.push_back(result.sheet.frames);
+  for (const Eigen::Vector2d& p : result.sheet.dot_pixels)
+    sheet.data.insert(sheet.data.end(), {p.x(), p.y()});
+  sheet.layout.dim[0].size = static_cast<std::uint32_t>(sheet.data.size());
+  sheet.layout.dim[0].stride = sheet.layout.dim[0].size;
+  bag.write(kRecordedSheetTopic, time, sheet);
+
+  writeFrame(bag, time, kCameraBeforeTopic, kCameraBeforeInfoTopic, result.camera_before);
+  writeFrame(bag, time, kCameraAfterTopic, kCameraAfterInfoTopic, result.camera_after);
+
+  nlohmann::json outcome{{"completed", result.completed},
+                         {"stop_reason", result.stop_reason},
+                         {"robot_fault", result.robot_fault},
+                         {"drawing_time_s", result.drawing_time_s},
+                         {"session_time_s", result.session_time_s}};
+  std_msgs::String text;
+  text.data = outcome.dump();
+  bag.write(kRecordedOutcomeTopic, time, text);
+}
+
+RecordedSession readSessionRecord(const std::string& bag_path) {
+  rosbag::Bag bag;
+  try {
+    bag.open(bag_path, rosbag::bagmode::Read);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(bag_path + ": cannot read the bag (" + e.what() + ")");
+  }
+  RecordedSession record;
+  bool have[5] = {false, false, false, false, false};
+  sensor_msgs::CameraInfo before_info, after_info;
+  rosbag::View view(bag);
+  if (view.size() > 0) record.duration_s = (view.getEndTime() - view.getBeginTime()).toSec();
+  for (const rosbag::MessageInstance& m : view) {
+    const std::string& topic = m.getTopic();
+    ++record.topic_counts[topic];
+    if (topic == kRecordedScenarioTopic) {
+      if (auto s = m.instantiate<std_msgs::String>()) {
+        record.scenario_yaml = s->data;
+        have[0] = true;
+      }
+    } else if (topic == kRecordedTrajectoryTopic) {
+      auto t = m.instantiate<std_msgs::Float64MultiArray>();
+      if (!t) continue;
+      const size_t width = trajectoryColumns().size();
+      for (size_t at = 0; at + width <= t->data.size(); at += width) {
+        const double* r = &t->data[at];
+        PenSample s;
+        s.time = r[0];
+        s.position = Eigen::Vector3d(r[1], r[2], r[3]);
+        s.velocity = Eigen::Vector3d(r[4], r[5], r[6]);
+        s.drawing = r[7] > 0.5;
+        s.stroke = static_cast<int>(r[8]);
+        record.trajectory.samples.push_back(s);
+      }
+      have[1] = true;
+    } else if (topic == kRecordedTicksTopic) {
+      auto t = m.instantiate<std_msgs::Float64MultiArray>();
+      if (!t) continue;
+      const size_t width = tickColumns().size();
+      for (size_t at = 0; at + width <= t->data.size(); at += width) {
+        const double* r = &t->data[at];
+        SessionTick tick;
+        size_t i = 0;
+        tick.time = r[i++];
+        for (JointVector* v : {&tick.q, &tick.q_desired, &tick.dq, &tick.effort, &tick.commanded_torque}) {
+          for (int j = 0; j < kArmJoints; ++j) (*v)[j] = r[i++];
+        }
+        for (Eigen::Vector3d* v : {&tick.pen_position, &tick.pen_reference, &tick.force_in_sheet}) {
+          for (int j = 0; j < 3; ++j) (*v)[j] = r[i++];
+        }
+        tick.normal_force = r[i++];
+        tick.true_force = r[i++];
+        tick.height_offset = r[i++];
+        tick.drawing = r[i++] > 0.5;
+        tick.contact = r[i++] > 0.5;
+        tick.stroke = static_cast<int>(r[i++]);
+        record.result.log.push_back(tick);
+      }
+      have[2] = true;
+    } else if (topic == kRecordedSheetTopic) {
+      auto s = m.instantiate<std_msgs::Float64MultiArray>();
+      if (!s || s->data.size() < 16 * 3 + 2 + 8) continue;
+      size_t at = 0;
+      SheetEstimate& e = record.result.sheet;
+      e.rMo = readPose(s->data, at);
+      e.cMo = readPose(s->data, at);
+      e.rMc = readPose(s->data, at);
+      e.residual_px = s->data[at++];
+      e.frames = static_cast<int>(s->data[at++]);
+      for (Eigen::Vector2d& p : e.dot_pixels) {
+        p.x() = s->data[at++];
+        p.y() = s->data[at++];
+      }
+      have[3] = true;
+    } else if (topic == kRecordedOutcomeTopic) {
+      auto s = m.instantiate<std_msgs::String>();
+      if (!s) continue;
+      const nlohmann::json o = nlohmann::json::parse(s->data, nullptr, false);
+      if (o.is_discarded()) continue;
+      record.result.completed = o.value("completed", false);
+      record.result.stop_reason = o.value("stop_reason", std::string());
+      record.result.robot_fault = o.value("robot_fault", false);
+      record.result.drawing_time_s = o.value("drawing_time_s", 0.0);
+      record.result.session_time_s = o.value("session_time_s", 0.0);
+      have[4] = true;
+    } else if (topic == kCameraBeforeTopic || topic == kCameraAfterTopic) {
+      if (auto image = m.instantiate<sensor_msgs::Image>()) {
+        CameraFrame& frame =
+            topic == kCameraBeforeTopic ? record.result.camera_before : record.result.camera_after;
+        frame.image = imageToBgr(*image);
+        frame.time = image->header.stamp.toSec();
+      }
+    } else if (topic == kCameraBeforeInfoTopic) {
+      if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) before_info = *info;
+    } else if (topic == kCameraAfterInfoTopic) {
+      if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) after_info = *info;
+    }
+  }
+  record.result.sheet.last_frame = record.result.camera_before;
+  if (before_info.width > 0) record.result.camera_before.intrinsics = intrinsicsFromCameraInfo(before_info);
+  if (after_info.width > 0) record.result.camera_after.intrinsics = intrinsicsFromCameraInfo(after_info);
+  const char* names[5] = {kRecordedScenarioTopic, kRecordedTrajectoryTopic, kRecordedTicksTopic,
+                          kRecordedSheetTopic, kRecordedOutcomeTopic};
+  for (int i = 0; i < 5; ++i) {
+    if (!have[i]) {
+      throw std::runtime_error(
+          bag_path + ": no " + names[i] +
+          " in the bag (it was not recorded by baxter-draw run --backend ros, or the run "
+          "ended before it could be stored)");
+    }
+  }
+  return record;
+}
+
+}  // namespace baxter

@@ -1,0 +1,324 @@
+#include "twin_ros_server.h"
+
+#include <baxter_core_msgs/AssemblyState.h>
+#include <baxter_core_msgs/EndpointState.h>
+#include <baxter_core_msgs/JointCommand.h>
+#include <baxter_core_msgs/SEAJointState.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/UInt16.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "model_files.h"
+#include "mujoco_twin.h"
+#include "ros_conversions.h"
+#include "ros_runtime.h"
+#include "scenario.h"
+#include "text_file.h"
+
+namespace baxter {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using AssemblyState = baxter_core_msgs::AssemblyState;
+
+// /robot/joint_states as the robot sends it: 17 names in alphabetical order.
+const std::vector<std::string>& jointStateNames() {
+  static const std::vector<std::string> names{"head_nod", "head_pan", "left_e0",  "left_e1",  "left_s0",
+                                              "left_s1",  "left_w0",  "left_w1",  "left_w2",  "right_e0",
+                                              "right_e1", "right_s0", "right_s1", "right_w0", "right_w1",
+                                              "right_w2", "torso_t0"};
+  return names;
+}
+
+class Server {
+ public:
+  explicit Server(const TwinRosOptions& options) : options_(options) {
+    Scenario scenario;
+    TwinConfig config;
+    if (!options.scenario_path.empty()) {
+      scenario = loadScenario(options.scenario_path);
+      config = scenario.twin;
+    }
+    if (options.seed) config.seed = *options.seed;
+    // Baxter's own loop runs at 1 kHz: so does the served twin's tick.
+    config.control_period = config.physics_timestep;
+    twin_ = std::make_unique<MujocoTwin>(config);
+    // Baxter's own loop does not wait for other work on its computer.
+    realtime_ = requestRealtimeScheduling(20);
+    master_ = startRos("baxter_twin", options.master_uri, 4.0, false);
+    node_ = std::make_unique<ros::NodeHandle>();
+    ros::NodeHandle& n = *node_;
+    n.setParam("/robot_description", readTextFile(defaultUrdfPath(), "the robot's URDF"));
+
+    const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
+    joint_pub_ = n.advertise<sensor_msgs::JointState>("/robot/joint_states", 10);
+    state_pub_ = n.advertise<AssemblyState>("/robot/state", 1, true);
+    image_pub_ = n.advertise<sensor_msgs::Image>("/cameras/left_hand_camera/image", 2);
+    info_pub_ = n.advertise<sensor_msgs::CameraInfo>("/cameras/left_hand_camera/camera_info", 2);
+    subs_.push_back(n.subscribe("/robot/set_super_enable", 10, &Server::onEnable, this));
+    subs_.push_back(n.subscribe("/robot/set_super_reset", 10, &Server::onReset, this));
+    subs_.push_back(n.subscribe("/robot/set_super_stop", 10, &Server::onStop, this));
+    subs_.push_back(n.subscribe("/robot/joint_state_publish_rate", 10, &Server::onPublishRate, this));
+    const RobotModel& robot = twin_->scene().robot();
+    for (int s = 0; s < 2; ++s) {
+      const ArmSide side = s == 0 ? ArmSide::kLeft : ArmSide::kRight;
+      const std::string limb = std::string("/robot/limb/") + sideName(side) + "/";
+      endpoint_pub_[s] = n.advertise<baxter_core_msgs::EndpointState>(limb + "endpoint_state", 10);
+      gravity_pub_[s] =
+          n.advertise<baxter_core_msgs::SEAJointState>(limb + "gravity_compensation_torques", 10);
+      subs_.push_back(n.subscribe<baxter_core_msgs::JointCommand>(
+          limb + "joint_command", 20,
+          [this, side](const baxter_core_msgs::JointCommand::ConstPtr& m) { onCommand(side, *m); }, {},
+          fast));
+      subs_.push_back(n.subscribe<std_msgs::Float64>(
+          limb + "joint_command_timeout", 10,
+          [this](const std_msgs::Float64::ConstPtr& m) { twin_->setCommandTimeout(m->data); }));
+      subs_.push_back(n.subscribe<std_msgs::Float64>(limb + "set_speed_ratio", 10,
+                                                     [this, side](const std_msgs::Float64::ConstPtr& m) {
+                                                       twin_->setPositionSpeedRatio(side, m->data);
+                                                     }));
+      gripper_chain_[s].emplace(robot.armChain("base", std::string(sideName(side)) + "_gripper"));
+      joint_index_[s] = {};
+    }
+    state_.enabled = options.start_enabled && !options.estop;
+    state_.ready = state_.enabled;
+    if (options.estop) {
+      state_.stopped = true;
+      state_.estop_button = AssemblyState::ESTOP_BUTTON_PRESSED;
+      state_.estop_source = AssemblyState::ESTOP_SOURCE_USER;
+    }
+    rate_ = options.joint_state_rate;
+    joint_message_.name = jointStateNames();
+    joint_message_.position.assign(joint_message_.name.size(), 0.0);
+    joint_message_.velocity.assign(joint_message_.name.size(), 0.0);
+    joint_message_.effort.assign(joint_message_.name.size(), 0.0);
+    for (int s = 0; s < 2; ++s)
+      findArmJoints(joint_message_.name, s == 0 ? ArmSide::kLeft : ArmSide::kRight, joint_index_[s]);
+  }
+
+  int run() {
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(twin_->controlPeriod()));
+    const double dt = twin_->controlPeriod();
+    auto next = Clock::now();
+    const auto start = next;
+    publishState();
+    if (!options_.quiet) {
+      std::cerr << "baxter-twin-ros: " << twin_->description() << " serving Baxter's topics on " << master_
+                << " (robot " << (state_.enabled ? "enabled" : "disabled") << ", joint states at " << rate_
+                << " Hz, camera " << (options_.camera ? std::to_string(options_.camera_fps) + " Hz" : "off")
+                << (realtime_ ? ", real-time scheduling" : ", normal scheduling") << "); Ctrl-C stops"
+                << std::endl;
+    }
+    long tick = 0, late = 0;
+    double next_joint = 0, next_slow = 0, next_state = 0, next_camera = 0;
+    while (ros::ok() && !stopRequested()) {
+      ros::spinOnce();
+      if (!state_.enabled && twin_commanding_) holdWhereTheArmsAre();
+      twin_->waitForNextTick();
+      ++tick;
+      const double t = tick * dt;
+      if (t + 1e-9 >= next_joint) {
+        publishJointStates();
+        next_joint += 1.0 / std::max(1, rate_);
+        if (next_joint < t) next_joint = t;
+      }
+      if (t + 1e-9 >= next_slow) {
+        publishEndpointsAndGravity();
+        next_slow += 0.01;
+      }
+      if (t + 1e-9 >= next_state) {
+        publishState();
+        next_state += 0.1;
+      }
+      if (options_.camera) {
+        publishCamera();  // the picture started earlier, once drawn
+        if (t + 1e-9 >= next_camera) {
+          startCamera();
+          next_camera += 1.0 / options_.camera_fps;
+        }
+      }
+      if (options_.duration > 0 && t >= options_.duration) break;
+      next += period;
+      const auto now = Clock::now();
+      if (now > next + std::chrono::milliseconds(50)) {
+        ++late;  // far behind (a slow picture): no catching up in a burst
+        next = now;
+      } else if (now < next) {
+        std::this_thread::sleep_until(next);
+      }
+    }
+    if (!options_.quiet) {
+      const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+      std::cerr << "baxter-twin-ros: stopped after " << tick * dt << " s of robot time in " << wall << " s ("
+                << late << " times more than 50 ms behind)" << std::endl;
+    }
+    return 0;
+  }
+
+ private:
+  void holdWhereTheArmsAre() {
+    RobotState s;
+    twin_->read(s);
+    twin_->write(ArmSide::kLeft, {CommandMode::kPosition, s.left.position});
+    twin_->write(ArmSide::kRight, {CommandMode::kPosition, s.right.position});
+    twin_commanding_ = false;
+  }
+
+  void onCommand(ArmSide side, const baxter_core_msgs::JointCommand& m) {
+    if (!state_.enabled) return;  // a disabled robot ignores commands
+    if (m.mode < 1 || m.mode > 4 || m.command.size() != m.names.size()) return;
+    const std::array<std::string, kArmJoints>& names = armJointNames(side);
+    RobotState now;
+    twin_->read(now);
+    const ArmJointState& arm = now.arm(side);
+    ArmCommand command;
+    command.mode = static_cast<CommandMode>(m.mode);
+    // Joints left out of a position command keep their place; of a velocity
+    // or torque command, get zero.
+    command.values = command.mode == CommandMode::kPosition || command.mode == CommandMode::kRawPosition
+                         ? arm.position
+                         : JointVector::Zero();
+    for (size_t i = 0; i < m.names.size(); ++i) {
+      for (int j = 0; j < kArmJoints; ++j) {
+        if (m.names[i] == names[j]) command.values[j] = m.command[i];
+      }
+    }
+    twin_->write(side, command);
+    twin_commanding_ = true;
+  }
+
+  void onEnable(const std_msgs::Bool::ConstPtr& m) {
+    if (m->data && (state_.stopped || state_.error)) return;  // an e-stopped robot stays disabled
+    if (state_.enabled && !m->data) holdWhereTheArmsAre();
+    state_.enabled = m->data;
+    state_.ready = m->data;
+    publishState();
+  }
+
+  void onReset(const std_msgs::Empty::ConstPtr&) {
+    if (options_.estop) return;  // the button is still pressed
+    state_ = AssemblyState();
+    publishState();
+  }
+
+  void onStop(const std_msgs::Empty::ConstPtr&) {
+    holdWhereTheArmsAre();
+    state_.enabled = state_.ready = false;
+    state_.stopped = true;
+    state_.estop_button = AssemblyState::ESTOP_BUTTON_UNKNOWN;
+    state_.estop_source = AssemblyState::ESTOP_SOURCE_UNKNOWN;
+    publishState();
+  }
+
+  void onPublishRate(const std_msgs::UInt16::ConstPtr& m) {
+    // The twin's loop runs at 1 kHz: no faster.
+    rate_ = std::clamp<int>(m->data, 1, 1000);
+    if (!options_.quiet) std::cerr << "baxter-twin-ros: joint states at " << rate_ << " Hz" << std::endl;
+  }
+
+  void publishState() { state_pub_.publish(state_); }
+
+  void publishJointStates() {
+    RobotState s;
+    twin_->read(s);
+    last_ = s;
+    joint_message_.header.stamp = ros::Time::now();
+    joint_message_.header.seq = ++joint_seq_;
+    for (int side = 0; side < 2; ++side) {
+      const ArmJointState& arm = side == 0 ? s.left : s.right;
+      for (int j = 0; j < kArmJoints; ++j) {
+        const size_t i = static_cast<size_t>(joint_index_[side][j]);
+        joint_message_.position[i] = arm.position[j];
+        joint_message_.velocity[i] = arm.velocity[j];
+        joint_message_.effort[i] = arm.effort[j];
+      }
+    }
+    joint_pub_.publish(joint_message_);
+  }
+
+  void publishEndpointsAndGravity() {
+    const ros::Time stamp = ros::Time::now();
+    for (int s = 0; s < 2; ++s) {
+      const ArmSide side = s == 0 ? ArmSide::kLeft : ArmSide::kRight;
+      const ArmJointState& arm = last_.arm(side);
+      const JointVector gravity = twin_->internalModel(side).gravityTorques(arm.position);
+      const EndpointState endpoint = estimateEndpoint(*gripper_chain_[s], arm, gravity);
+      baxter_core_msgs::EndpointState e;
+      e.header.stamp = stamp;
+      e.header.frame_id = "base";
+      toPose(endpoint.pose, e.pose);
+      toTwist(endpoint.twist, e.twist);
+      toWrench(endpoint.wrench, e.wrench);
+      endpoint_pub_[s].publish(e);
+
+      baxter_core_msgs::SEAJointState g;
+      g.header.stamp = stamp;
+      const auto& names = armJointNames(side);
+      g.name.assign(names.begin(), names.end());
+      g.actual_position.assign(arm.position.data(), arm.position.data() + kArmJoints);
+      g.actual_velocity.assign(arm.velocity.data(), arm.velocity.data() + kArmJoints);
+      g.actual_effort.assign(arm.effort.data(), arm.effort.data() + kArmJoints);
+      g.gravity_model_effort.assign(gravity.data(), gravity.data() + kArmJoints);
+      g.gravity_only = g.gravity_model_effort;
+      gravity_pub_[s].publish(g);
+    }
+  }
+
+  // Drawn beside the physics: a picture takes milliseconds, the loop may not.
+  void startCamera() { twin_->startLeftHandImage(); }
+
+  void publishCamera() {
+    CameraFrame frame;
+    if (!twin_->takeLeftHandImage(frame)) return;
+    sensor_msgs::Image image;
+    bgrToImage(frame.image, image);
+    image.header.stamp = ros::Time::now();
+    image.header.frame_id = "left_hand_camera";
+    image.header.seq = ++image_seq_;
+    sensor_msgs::CameraInfo info;
+    cameraInfoFromIntrinsics(frame.intrinsics, info);
+    info.header = image.header;
+    image_pub_.publish(image);
+    info_pub_.publish(info);
+  }
+
+  TwinRosOptions options_;
+  std::unique_ptr<MujocoTwin> twin_;
+  std::string master_;
+  std::unique_ptr<ros::NodeHandle> node_;
+  ros::Publisher joint_pub_, state_pub_, image_pub_, info_pub_, endpoint_pub_[2], gravity_pub_[2];
+  std::vector<ros::Subscriber> subs_;
+  std::optional<ArmChain> gripper_chain_[2];
+  std::array<int, kArmJoints> joint_index_[2];
+  AssemblyState state_;
+  int rate_ = 100;
+  bool twin_commanding_ = false;
+  bool realtime_ = false;
+  sensor_msgs::JointState joint_message_;
+  std::uint32_t joint_seq_ = 0, image_seq_ = 0;
+  RobotState last_;
+};
+
+}  // namespace
+
+int serveTwinOverRos(const TwinRosOptions& options) {
+  Server server(options);
+  const int status = server.run();
+  stopRos();
+  return status;
+}
+
+}  // namespace baxter

@@ -1,0 +1,186 @@
+// The same program on a Baxter over ROS: baxter-twin-ros as the robot,
+// `baxter-draw run --backend ros` as the client, a real rosmaster on a
+// free port. The drawing must come out as the direct simulation's; every
+// fault must end in a clean stop with a clear message.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "ros_support.h"
+
+namespace baxter {
+namespace {
+
+using test::ChildProcess;
+using test::RosMaster;
+namespace fs = std::filesystem;
+
+const std::string kScenario =
+    std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/rectangle_fast_velocity.yaml";
+
+nlohmann::json metricsOf(const fs::path& folder) {
+  const std::string text = test::readFile(folder / "metrics.json");
+  if (text.empty()) return nlohmann::json::object();
+  return nlohmann::json::parse(text);
+}
+
+std::vector<std::string> client(const fs::path& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{
+      test::program("baxter-draw"), "run", kScenario, "--backend", "ros", "--out", out.string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+std::vector<std::string> twin(std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{test::program("baxter-twin-ros"), "--scenario", kScenario};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+TEST(RosDrawing, DrawsAsTheDirectSimulationDoesAndTheBagRebuildsTheReport) {
+  const fs::path folder = test::testFolder("ros_drawing");
+  RosMaster master(folder);
+  ChildProcess robot(twin(), folder / "twin.log");
+  ChildProcess run(client(folder / "ros", {"--yes"}), folder / "client.log");
+  const int status = run.wait(120.0);
+  ASSERT_EQ(status, 0) << run.output() << "\ntwin:\n" << robot.output();
+  const nlohmann::json ros = metricsOf(folder / "ros");
+  ASSERT_TRUE(ros.value("completed", false)) << ros.dump(2);
+  EXPECT_TRUE(fs::exists(folder / "ros" / "run.bag"));
+  EXPECT_GT(ros.value("ros_ticks", 0), 5000);
+  std::cout << "over ROS: chamfer " << ros["chamfer_mm"] << " mm, " << ros["ros_missed_ticks"]
+            << " missed ticks of " << ros["ros_ticks"] << ", longest gap " << ros["ros_max_tick_gap_ms"]
+            << " ms, oldest state " << ros["ros_max_state_age_ms"] << " ms\n";
+
+  // The direct simulation of the same scenario and seed.
+  ChildProcess direct(
+      {test::program("baxter-draw"), "run", kScenario, "--quiet", "--out", (folder / "sim").string()},
+      folder / "sim.log");
+  ASSERT_EQ(direct.wait(120.0), 0) << direct.output();
+  const nlohmann::json sim = metricsOf(folder / "sim");
+  EXPECT_NEAR(ros["chamfer_mm"].get<double>(), sim["chamfer_mm"].get<double>(), 0.5)
+      << "ROS " << ros["chamfer_mm"] << " mm, direct " << sim["chamfer_mm"] << " mm";
+
+  // The bag alone gives the same report.
+  ChildProcess report({test::program("baxter-draw"), "report", (folder / "ros" / "run.bag").string(), "--out",
+                       (folder / "report").string()},
+                      folder / "report.log");
+  ASSERT_EQ(report.wait(60.0), 0) << report.output();
+  const nlohmann::json rebuilt = metricsOf(folder / "report");
+  EXPECT_NEAR(rebuilt["chamfer_mm"].get<double>(), ros["chamfer_mm"].get<double>(), 1e-9);
+  EXPECT_NEAR(rebuilt["coverage"].get<double>(), ros["coverage"].get<double>(), 1e-9);
+  EXPECT_GT(rebuilt["recorded_messages"].value("/robot/joint_states", 0), 10000);
+  EXPECT_GT(rebuilt["recorded_messages"].value("/robot/limb/right/joint_command", 0), 5000);
+  for (const char* file : {"drawn.png", "log.csv", "report.html", "plot_forces.png"}) {
+    EXPECT_TRUE(fs::exists(folder / "report" / file)) << file;
+  }
+}
+
+TEST(RosFaults, NoMasterIsAClearErrorWithinFiveSeconds) {
+  const fs::path folder = test::testFolder("ros_no_master");
+  const std::string uri = "http://127.0.0.1:" + std::to_string(test::freePort());
+  setenv("ROS_MASTER_URI", uri.c_str(), 1);
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
+  const int status = run.wait(20.0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(status, 1);
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_NE(run.output().find("no ROS master answers at " + uri), std::string::npos) << run.output();
+}
+
+TEST(RosFaults, AnEStoppedRobotIsNotMoved) {
+  const fs::path folder = test::testFolder("ros_estop");
+  RosMaster master(folder);
+  ChildProcess robot(twin({"--estop"}), folder / "twin.log");
+  ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
+  EXPECT_EQ(run.wait(30.0), 1);
+  EXPECT_NE(run.output().find("the robot is e-stopped (button pressed, user)"), std::string::npos)
+      << run.output();
+  EXPECT_FALSE(fs::exists(folder / "out"));
+}
+
+TEST(RosFaults, WithoutConfirmationNothingMoves) {
+  const fs::path folder = test::testFolder("ros_unconfirmed");
+  RosMaster master(folder);
+  ChildProcess robot(twin(), folder / "twin.log");
+  ChildProcess run(client(folder / "out"), folder / "client.log");  // no --yes, no terminal
+  EXPECT_EQ(run.wait(30.0), 1);
+  EXPECT_NE(run.output().find("nobody confirmed it: pass --yes"), std::string::npos) << run.output();
+}
+
+TEST(RosFaults, ADryRunSendsNoCommand) {
+  const fs::path folder = test::testFolder("ros_dry_run");
+  RosMaster master(folder);
+  ChildProcess robot(twin({"--enabled"}), folder / "twin.log");
+  ChildProcess run(client(folder / "out", {"--dry-run"}), folder / "client.log");  // needs no --yes
+  const int status = run.wait(120.0);
+  EXPECT_TRUE(status == 0 || status == 1 || status == 2) << run.output();
+  EXPECT_NE(run.output().find("dry run: no commands sent"), std::string::npos) << run.output();
+  // The arm stayed where it was: the right arm's joints in the log barely move.
+  const std::string log = test::readFile(folder / "out" / "log.csv");
+  ASSERT_FALSE(log.empty()) << run.output();
+  std::istringstream lines(log);
+  std::string line;
+  std::getline(lines, line);  // header: time_s, q0 ...
+  double first = std::nan(""), low = 1e9, high = -1e9;
+  while (std::getline(lines, line)) {
+    std::istringstream cells(line);
+    std::string time, q0;
+    std::getline(cells, time, ',');
+    std::getline(cells, q0, ',');
+    const double value = std::stod(q0);
+    if (std::isnan(first)) first = value;
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  EXPECT_LT(high - low, 0.002) << "right_s0 moved from " << low << " to " << high << " rad";
+}
+
+TEST(RosFaults, ASilentCameraStopsTheRobot) {
+  const fs::path folder = test::testFolder("ros_camera");
+  RosMaster master(folder);
+  ChildProcess robot(twin({"--no-camera"}), folder / "twin.log");
+  ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
+  EXPECT_EQ(run.wait(60.0), 1);
+  EXPECT_NE(run.output().find("no picture on /cameras/left_hand_camera/image"), std::string::npos)
+      << run.output();
+  EXPECT_NE(run.output().find("the hand camera is silent"), std::string::npos);
+}
+
+TEST(RosFaults, TheRobotGoingAwayMidDrawingIsACleanStopAndNothingIsLost) {
+  const fs::path folder = test::testFolder("ros_killed");
+  RosMaster master(folder);
+  ChildProcess robot(twin(), folder / "twin.log");
+  ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
+  ASSERT_TRUE(run.waitForOutput("  drawing 1", 60.0)) << run.output();
+  robot.signal(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  EXPECT_EQ(run.wait(20.0), 1) << run.output();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_NE(run.output().find("the robot was stopped: no joint states on /robot/joint_states"),
+            std::string::npos)
+      << run.output();
+  // What was measured is kept: the log, the metrics, the bag.
+  const nlohmann::json m = metricsOf(folder / "out");
+  EXPECT_FALSE(m.value("completed", true));
+  EXPECT_TRUE(fs::exists(folder / "out" / "log.csv"));
+  EXPECT_TRUE(fs::exists(folder / "out" / "run.bag"));
+}
+
+TEST(RosFaults, CtrlCIsACleanStop) {
+  const fs::path folder = test::testFolder("ros_interrupted");
+  RosMaster master(folder);
+  ChildProcess robot(twin(), folder / "twin.log");
+  ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
+  ASSERT_TRUE(run.waitForOutput("  drawing 1", 60.0)) << run.output();
+  run.signal(SIGINT);
+  EXPECT_EQ(run.wait(20.0), 1) << run.output();
+  EXPECT_NE(run.output().find("interrupted (Ctrl-C)"), std::string::npos) << run.output();
+  EXPECT_TRUE(fs::exists(folder / "out" / "run.bag"));
+  EXPECT_TRUE(robot.running()) << "the robot side is untouched";
+}
+
+}  // namespace
+}  // namespace baxter

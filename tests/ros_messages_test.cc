@@ -1,0 +1,101 @@
+// Baxter's messages as generated here must be the robot's own: a ROS
+// subscriber connects only when the MD5 sums match. The sums below are those
+// of baxter_core_msgs 1.2.0 (BAXTER.md, computed with Debian's genmsg).
+#include <baxter_core_msgs/AssemblyState.h>
+#include <baxter_core_msgs/CameraControl.h>
+#include <baxter_core_msgs/CameraSettings.h>
+#include <baxter_core_msgs/EndpointState.h>
+#include <baxter_core_msgs/EndpointStates.h>
+#include <baxter_core_msgs/JointCommand.h>
+#include <baxter_core_msgs/SEAJointState.h>
+#include <gtest/gtest.h>
+#include <ros/message_traits.h>
+
+#include "ros_conversions.h"
+
+namespace baxter {
+namespace {
+
+template <typename M>
+std::string md5() {
+  return ros::message_traits::MD5Sum<M>::value();
+}
+
+template <typename M>
+std::string type() {
+  return ros::message_traits::DataType<M>::value();
+}
+
+TEST(Md5, EveryGeneratedMessageMatchesTheRobots) {
+  EXPECT_EQ(md5<baxter_core_msgs::JointCommand>(), "19bfec8434dd568ab3c633d187c36f2e");
+  EXPECT_EQ(md5<baxter_core_msgs::EndpointState>(), "44bea01d596ff699fa1447bec34167ac");
+  EXPECT_EQ(md5<baxter_core_msgs::EndpointStates>(), "a0ca50a066809a5f065f39f37aa028fb");
+  EXPECT_EQ(md5<baxter_core_msgs::SEAJointState>(), "d36406dcbb6d860b1b39c4e28f81352b");
+  EXPECT_EQ(md5<baxter_core_msgs::AssemblyState>(), "356d9dd237ce73b2667da9235f541933");
+  EXPECT_EQ(md5<baxter_core_msgs::CameraSettings>(), "d133bef4a3bd9a6e490a5dc91d20f429");
+  EXPECT_EQ(md5<baxter_core_msgs::CameraControl>(), "01e38dd67dfb36af457f0915248629d1");
+}
+
+TEST(Md5, TypesAndConstantsAreBaxters) {
+  EXPECT_EQ(type<baxter_core_msgs::JointCommand>(), "baxter_core_msgs/JointCommand");
+  EXPECT_EQ(type<baxter_core_msgs::SEAJointState>(), "baxter_core_msgs/SEAJointState");
+  EXPECT_EQ(baxter_core_msgs::JointCommand::POSITION_MODE, static_cast<int>(CommandMode::kPosition));
+  EXPECT_EQ(baxter_core_msgs::JointCommand::VELOCITY_MODE, static_cast<int>(CommandMode::kVelocity));
+  EXPECT_EQ(baxter_core_msgs::JointCommand::TORQUE_MODE, static_cast<int>(CommandMode::kTorque));
+  EXPECT_EQ(baxter_core_msgs::JointCommand::RAW_POSITION_MODE, static_cast<int>(CommandMode::kRawPosition));
+  EXPECT_EQ(baxter_core_msgs::AssemblyState::ESTOP_SOURCE_BRAIN, 4);
+  EXPECT_EQ(baxter_core_msgs::CameraControl::CAMERA_CONTROL_RESOLUTION_HALF, 109);
+}
+
+TEST(Conversions, ArmJointsAreFoundInAnyOrderAndGripperMessagesAreSkipped) {
+  const std::vector<std::string> names{"head_nod", "head_pan", "left_e0",  "left_e1",  "left_s0",  "left_s1",
+                                       "left_w0",  "left_w1",  "left_w2",  "right_e0", "right_e1", "right_s0",
+                                       "right_s1", "right_w0", "right_w1", "right_w2", "torso_t0"};
+  std::array<int, kArmJoints> index;
+  ASSERT_TRUE(findArmJoints(names, ArmSide::kRight, index));
+  EXPECT_EQ(names[index[0]], "right_s0");
+  EXPECT_EQ(names[index[2]], "right_e0");
+  EXPECT_EQ(names[index[6]], "right_w2");
+  EXPECT_FALSE(findArmJoints({"r_gripper_l_finger_joint"}, ArmSide::kRight, index));
+}
+
+TEST(Conversions, CameraInfoKeepsTheWindowsIntrinsics) {
+  // Baxter's K is in the 1280x800 sensor's pixels; the picture is a window.
+  CameraIntrinsics c;
+  c.width = 640;
+  c.height = 400;
+  c.fx = 403.15;
+  c.fy = 403.941;
+  c.cx = 331.31;
+  c.cy = 205.821;
+  sensor_msgs::CameraInfo info;
+  cameraInfoFromIntrinsics(c, info);
+  EXPECT_DOUBLE_EQ(info.K[2], 651.31);
+  EXPECT_DOUBLE_EQ(info.K[5], 405.821);
+  EXPECT_EQ(info.roi.x_offset, 320u);
+  const CameraIntrinsics back = intrinsicsFromCameraInfo(info);
+  EXPECT_EQ(back.width, 640);
+  EXPECT_DOUBLE_EQ(back.fx, c.fx);
+  EXPECT_DOUBLE_EQ(back.fy, c.fy);
+  EXPECT_NEAR(back.cx, c.cx, 1e-12);
+  EXPECT_NEAR(back.cy, c.cy, 1e-12);
+}
+
+TEST(Conversions, PicturesSurviveTheImageMessage) {
+  cv::Mat picture(4, 5, CV_8UC3);
+  cv::randu(picture, 0, 255);
+  sensor_msgs::Image message;
+  bgrToImage(picture, message);
+  EXPECT_EQ(message.encoding, "bgr8");
+  const cv::Mat back = imageToBgr(message);
+  ASSERT_EQ(back.size(), picture.size());
+  EXPECT_EQ(cv::norm(back, picture, cv::NORM_INF), 0.0);
+  message.encoding = "rgb8";
+  const cv::Mat swapped = imageToBgr(message);
+  EXPECT_EQ(swapped.at<cv::Vec3b>(1, 2)[0], picture.at<cv::Vec3b>(1, 2)[2]);
+  message.encoding = "16UC1";
+  EXPECT_TRUE(imageToBgr(message).empty());
+}
+
+}  // namespace
+}  // namespace baxter

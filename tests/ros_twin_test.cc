@@ -1,0 +1,220 @@
+// baxter-twin-ros behind Baxter's own interface: every topic with its type
+// and about its rate, the publish-rate topic, enable, the command timeout.
+// A real rosmaster on a free port; the twin as a child process; this test
+// as a ROS node.
+#include <baxter_core_msgs/AssemblyState.h>
+#include <baxter_core_msgs/EndpointState.h>
+#include <baxter_core_msgs/JointCommand.h>
+#include <baxter_core_msgs/SEAJointState.h>
+#include <gtest/gtest.h>
+#include <ros/master.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/UInt16.h>
+
+#include <atomic>
+#include <map>
+#include <mutex>
+
+#include "ros_runtime.h"
+#include "ros_support.h"
+
+namespace baxter {
+namespace {
+
+using test::ChildProcess;
+using test::RosMaster;
+
+// Counts the messages of one topic and keeps the last one.
+template <typename M>
+struct Counter {
+  std::atomic<int> count{0};
+  std::mutex mutex;
+  M last;
+  ros::Subscriber subscriber;
+  void subscribe(ros::NodeHandle& node, const std::string& topic) {
+    subscriber = node.subscribe<M>(topic, 100, [this](const typename M::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      last = *m;
+      ++count;
+    });
+  }
+  double rateOver(double seconds) {
+    const int before = count;
+    ros::WallDuration(seconds).sleep();
+    return (count - before) / seconds;
+  }
+};
+
+class TwinOverRos : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new std::filesystem::path(test::testFolder("ros_twin"));
+    master_ = new RosMaster(*folder_);
+    twin_ = new ChildProcess({test::program("baxter-twin-ros"), "--quiet"}, *folder_ / "twin.log");
+    startRos("ros_twin_test", master_->uri(), 5.0);
+    spinner_ = new ros::AsyncSpinner(2);
+    spinner_->start();
+    node_ = new ros::NodeHandle;
+  }
+  static void TearDownTestSuite() {
+    delete node_;
+    spinner_->stop();
+    delete spinner_;
+    twin_->signal(SIGINT);
+    twin_->wait(5.0);
+    delete twin_;
+    delete master_;
+  }
+  static std::filesystem::path* folder_;
+  static RosMaster* master_;
+  static ChildProcess* twin_;
+  static ros::AsyncSpinner* spinner_;
+  static ros::NodeHandle* node_;
+};
+
+std::filesystem::path* TwinOverRos::folder_ = nullptr;
+RosMaster* TwinOverRos::master_ = nullptr;
+ChildProcess* TwinOverRos::twin_ = nullptr;
+ros::AsyncSpinner* TwinOverRos::spinner_ = nullptr;
+ros::NodeHandle* TwinOverRos::node_ = nullptr;
+
+TEST_F(TwinOverRos, PublishesEveryTopicWithBaxtersTypeAndRate) {
+  Counter<sensor_msgs::JointState> joints;
+  Counter<baxter_core_msgs::AssemblyState> state;
+  Counter<baxter_core_msgs::EndpointState> endpoint;
+  Counter<baxter_core_msgs::SEAJointState> gravity;
+  Counter<sensor_msgs::Image> image;
+  Counter<sensor_msgs::CameraInfo> info;
+  joints.subscribe(*node_, "/robot/joint_states");
+  state.subscribe(*node_, "/robot/state");
+  endpoint.subscribe(*node_, "/robot/limb/right/endpoint_state");
+  gravity.subscribe(*node_, "/robot/limb/right/gravity_compensation_torques");
+  image.subscribe(*node_, "/cameras/left_hand_camera/image");
+  info.subscribe(*node_, "/cameras/left_hand_camera/camera_info");
+  // Subscribers with the concrete types connect only when type and MD5 match.
+  ASSERT_TRUE(twin_->running()) << twin_->output();
+  const auto deadline = ros::WallTime::now() + ros::WallDuration(15.0);
+  while ((joints.count == 0 || image.count == 0 || state.count == 0) && ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_GT(joints.count, 0) << twin_->output();
+
+  // The master lists the types.
+  ros::master::V_TopicInfo topics;
+  ASSERT_TRUE(ros::master::getTopics(topics));
+  std::map<std::string, std::string> types;
+  for (const auto& t : topics) types[t.name] = t.datatype;
+  EXPECT_EQ(types["/robot/joint_states"], "sensor_msgs/JointState");
+  EXPECT_EQ(types["/robot/state"], "baxter_core_msgs/AssemblyState");
+  EXPECT_EQ(types["/robot/limb/left/endpoint_state"], "baxter_core_msgs/EndpointState");
+  EXPECT_EQ(types["/robot/limb/right/endpoint_state"], "baxter_core_msgs/EndpointState");
+  EXPECT_EQ(types["/robot/limb/right/gravity_compensation_torques"], "baxter_core_msgs/SEAJointState");
+  EXPECT_EQ(types["/cameras/left_hand_camera/image"], "sensor_msgs/Image");
+  EXPECT_EQ(types["/cameras/left_hand_camera/camera_info"], "sensor_msgs/CameraInfo");
+  std::string description;
+  EXPECT_TRUE(node_->getParam("/robot_description", description));
+  EXPECT_NE(description.find("right_pen_tip"), std::string::npos);
+
+  // Rates: Baxter's defaults.
+  const double joint_rate = joints.rateOver(2.0);
+  EXPECT_NEAR(joint_rate, 100, 15);
+  EXPECT_NEAR(endpoint.rateOver(1.0), 100, 15);
+  EXPECT_NEAR(gravity.rateOver(1.0), 100, 15);
+  EXPECT_NEAR(image.rateOver(2.0), 20, 4);
+  EXPECT_NEAR(state.rateOver(2.0), 10, 3);
+  {
+    std::lock_guard<std::mutex> lock(joints.mutex);
+    EXPECT_EQ(joints.last.name.size(), 17u);
+    EXPECT_EQ(joints.last.name.front(), "head_nod");
+    EXPECT_EQ(joints.last.position.size(), 17u);
+  }
+  {
+    std::lock_guard<std::mutex> lock(image.mutex);
+    EXPECT_EQ(image.last.encoding, "bgr8");
+    EXPECT_EQ(image.last.width, 640u);
+    EXPECT_EQ(image.last.height, 400u);
+  }
+  {
+    std::lock_guard<std::mutex> lock(info.mutex);
+    EXPECT_EQ(info.last.roi.x_offset, 320u);
+    EXPECT_GT(info.last.K[0], 300.0);
+  }
+  {
+    std::lock_guard<std::mutex> lock(state.mutex);
+    EXPECT_FALSE(state.last.enabled) << "a Baxter starts disabled";
+  }
+
+  // /robot/joint_state_publish_rate changes the rate.
+  ros::Publisher rate = node_->advertise<std_msgs::UInt16>("/robot/joint_state_publish_rate", 1, true);
+  std_msgs::UInt16 fast;
+  fast.data = 500;
+  rate.publish(fast);
+  ros::WallDuration(1.0).sleep();
+  EXPECT_NEAR(joints.rateOver(2.0), 500, 60);
+  fast.data = 100;
+  rate.publish(fast);
+}
+
+TEST_F(TwinOverRos, EnablesMovesInVelocityModeAndHoldsAfterTheTimeout) {
+  Counter<sensor_msgs::JointState> joints;
+  Counter<baxter_core_msgs::AssemblyState> state;
+  joints.subscribe(*node_, "/robot/joint_states");
+  state.subscribe(*node_, "/robot/state");
+  ros::Publisher enable = node_->advertise<std_msgs::Bool>("/robot/set_super_enable", 1, true);
+  ros::Publisher command =
+      node_->advertise<baxter_core_msgs::JointCommand>("/robot/limb/right/joint_command", 10);
+  auto rightS0 = [&joints]() {
+    std::lock_guard<std::mutex> lock(joints.mutex);
+    for (size_t i = 0; i < joints.last.name.size(); ++i)
+      if (joints.last.name[i] == "right_s0") return joints.last.position[i];
+    return std::nan("");
+  };
+  const auto deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while ((joints.count == 0 || command.getNumSubscribers() == 0) && ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+  }
+  baxter_core_msgs::JointCommand velocity;
+  velocity.mode = baxter_core_msgs::JointCommand::VELOCITY_MODE;
+  velocity.names = {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"};
+  velocity.command = {0.2, 0, 0, 0, 0, 0, 0};
+  auto drive = [&](double seconds) {
+    for (int i = 0; i < seconds * 100; ++i) {
+      command.publish(velocity);
+      ros::WallDuration(0.01).sleep();
+    }
+  };
+  // Disabled: commands are ignored.
+  const double start = rightS0();
+  drive(0.5);
+  EXPECT_NEAR(rightS0(), start, 0.01);
+
+  std_msgs::Bool on;
+  on.data = true;
+  enable.publish(on);
+  while (ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(state.mutex);
+      if (state.count > 0 && state.last.enabled) break;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_GT(state.count, 0);
+  drive(1.0);
+  const double moved = rightS0();
+  EXPECT_GT(moved - start, 0.1) << "0.2 rad/s for 1 s";
+  // No command for longer than the 0.2 s timeout: position hold.
+  ros::WallDuration(0.6).sleep();
+  const double held = rightS0();
+  ros::WallDuration(0.5).sleep();
+  EXPECT_NEAR(rightS0(), held, 0.005);
+  EXPECT_LT(held - moved, 0.08) << "it stopped within about the timeout";
+  on.data = false;
+  enable.publish(on);
+}
+
+}  // namespace
+}  // namespace baxter
