@@ -402,4 +402,44 @@ void MujocoTwin::updateInk() {
   inking_ = true;
 }
 
+void MujocoTwin::addInk(const cv::Mat& mask) {
+  if (mask.type() != CV_8UC1 || mask.size() != ink_.size()) {
+    throw std::invalid_argument("addInk: the mask must be 8-bit and the size of the ink image");
+  }
+  cv::Mat& paper = scene_->paper();
+  for (int r = 0; r < mask.rows; ++r) {
+    const unsigned char* a = mask.ptr<unsigned char>(r);
+    cv::Vec3b* p = paper.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < mask.cols; ++c) {
+      if (a[c] == 0) continue;
+      const double share = a[c] / 255.0;
+      for (int k = 0; k < 3; ++k)
+        p[c][k] = cv::saturate_cast<unsigned char>(p[c][k] * (1 - share) + kInkColour[k] * share);
+    }
+  }
+  cv::Mat dark;
+  cv::threshold(mask, dark, 127, 255, cv::THRESH_BINARY);
+  cv::bitwise_or(ink_, dark, ink_);
+  scene_->paperChanged();
+}
+
+void MujocoTwin::moveSheetInPlane(const Eigen::Vector2d& shift, double rotation) {
+  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+  move.translation() = Eigen::Vector3d(shift.x(), shift.y(), 0.0);
+  move.linear() = Eigen::AngleAxisd(rotation, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  sheet_pose_ = sheet_pose_ * move;
+  robot_to_sheet_ = sheet_pose_.inverse();
+  // The sheet is a fixed body of the world: its pose is model data.
+  mjModel* m = scene_->model();
+  const int body = mujocoId(m, mjOBJ_BODY, "sheet");
+  const Eigen::Quaterniond q(sheet_pose_.linear());
+  for (int k = 0; k < 3; ++k) m->body_pos[3 * body + k] = sheet_pose_.translation()[k];
+  m->body_quat[4 * body + 0] = q.w();
+  m->body_quat[4 * body + 1] = q.x();
+  m->body_quat[4 * body + 2] = q.y();
+  m->body_quat[4 * body + 3] = q.z();
+  mj_kinematics(m, scene_->data());
+  inking_ = false;
+}
+
 }  // namespace baxter

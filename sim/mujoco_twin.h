@@ -55,6 +55,18 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   // The true pen tip position in the robot base frame, m.
   Eigen::Vector3d truePenTip() const;
 
+  // Simulation only, for the game's simulated person: ink put on the paper
+  // by someone other than the robot. mask is 8-bit, the size of inkImage()
+  // and in its sheet coordinates; 255 is full ink, lower values lighter ink
+  // blended with the paper. It goes into the paper texture and, where at
+  // least half dark, into the truth ink image.
+  void addInk(const cv::Mat& mask);
+  // Simulation only: moves the sheet (paper, board, dots and ink) in its
+  // own plane by shift (m, along its own x and y) and a rotation (rad) about
+  // its normal through the zone's centre, as a person who takes the sheet
+  // and puts it back a little off. Call it with the pen off the paper.
+  void moveSheetInPlane(const Eigen::Vector2d& shift, double rotation);
+
  private:
   struct Arm;
   void jointControlStep(Arm& arm);
