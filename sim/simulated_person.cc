@@ -39,12 +39,14 @@ HandDrawnMark handDrawnMark(const TicTacToeBoard& board, int cell, Mark mark,
   const double cell_side = board.cellSize();
   m.size = uniform(rng, config.min_size, config.max_size) * cell_side;
   m.stroke_width = uniform(rng, config.min_stroke_width, config.max_stroke_width);
-  // Anywhere in the cell that keeps the ink off the board's lines.
-  const double reach = 0.55 * m.size + m.stroke_width / 2;
+  // Anywhere in the cell that keeps the ink off the board's lines: the
+  // farthest ink, with the turn and the jitter below, is within 0.62 of the
+  // mark's size from its centre (a big mark may still touch a line).
+  const double reach = 0.62 * m.size + m.stroke_width / 2;
   const double room = std::max(0.0, cell_side / 2 - config.margin - reach);
   m.centre = board.cellCentre(cell / 3, cell % 3) +
              Eigen::Vector2d(uniform(rng, -room, room), uniform(rng, -room, room));
-  const double turn = uniform(rng, -0.2, 0.2);
+  const double turn = uniform(rng, -0.15, 0.15);
   const Eigen::Rotation2Dd rotation(turn);
   const double h = m.size / 2;
   if (mark == Mark::kCross) {
@@ -56,18 +58,19 @@ HandDrawnMark handDrawnMark(const TicTacToeBoard& board, int cell, Mark mark,
     m.strokes.push_back(handLine(a, b, uniform(rng, -0.05, 0.05) * m.size, 0.004 * m.size, rng));
     m.strokes.push_back(handLine(c, d, uniform(rng, -0.05, 0.05) * m.size, 0.004 * m.size, rng));
   } else {
-    const double aspect = uniform(rng, 0.88, 1.1), start = uniform(rng, 0, 2 * M_PI);
+    // An ellipse of the mark's mean size, a little irregular.
+    const double aspect = std::sqrt(uniform(rng, 0.85, 1.15)), start = uniform(rng, 0, 2 * M_PI);
     const double sweep = 2 * M_PI + uniform(rng, -0.2, 0.45);  // a small gap or an overlap
-    const double drift = uniform(rng, -0.06, 0.06);            // hand circles rarely close on themselves
+    const double drift = uniform(rng, -0.08, 0.08);            // hand circles rarely close on themselves
     const double p2 = uniform(rng, 0, 2 * M_PI), p3 = uniform(rng, 0, 2 * M_PI);
     std::vector<Eigen::Vector2d> path;
     constexpr int kPoints = 120;
     for (int i = 0; i <= kPoints; ++i) {
       const double t = static_cast<double>(i) / kPoints, angle = start + sweep * t;
       const double r =
-          h * (1 + drift * t + 0.03 * std::sin(2 * angle + p2) + 0.02 * std::sin(3 * angle + p3));
+          h * (1 + drift * (t - 0.5) + 0.03 * std::sin(2 * angle + p2) + 0.02 * std::sin(3 * angle + p3));
       path.push_back(m.centre +
-                     rotation * Eigen::Vector2d(r * std::cos(angle) * aspect, r * std::sin(angle)));
+                     rotation * Eigen::Vector2d(r * std::cos(angle) * aspect, r * std::sin(angle) / aspect));
     }
     m.strokes.push_back(path);
   }

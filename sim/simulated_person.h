@@ -21,10 +21,10 @@ namespace baxter {
 
 struct SimulatedPersonConfig {
   double min_size = 0.5;  // of the cell's side, the mark's nominal width
-  double max_size = 0.7;
+  double max_size = 0.66;
   double min_stroke_width = 0.003;  // m: a thick felt pen, as the thesis asks of players
   double max_stroke_width = 0.005;  // m
-  double margin = 0.004;            // m, between the mark's ink and the board's lines
+  double margin = 0.003;            // m, between the mark's ink and the board's lines
   double darkness = 1.0;            // 1 full ink, lower lighter (a pencil)
   // After a mark was not taken the person goes over it again this much
   // thicker, in full ink.

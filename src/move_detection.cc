@@ -105,8 +105,8 @@ MoveDetection detectMove(const cv::Mat& before, const cv::Mat& after, const Fron
     if (evident_mm2 >= config.min_change_area_mm2 && smallest_too_large > 0 && largest > max_area) {
       d.status = MoveDetectionStatus::kTooLarge;
       std::snprintf(text, sizeof text,
-                    "the mark is too large (outline %.0f px, at most %.0f): draw it inside one cell", largest,
-                    max_area);
+                    "the mark is too large (outline %.0f px, at most %.0f): keep it well inside one cell",
+                    largest, max_area);
     } else if (evident_mm2 >= config.min_change_area_mm2) {
       d.status = MoveDetectionStatus::kTooSmall;
       std::snprintf(text, sizeof text,
