@@ -257,8 +257,7 @@ std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
 
 }  // namespace
 
-void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
-                     const RunContext& context) {
+std::string startResultFolder(const std::string& directory) {
   const fs::path target(directory);
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code error;
@@ -268,6 +267,30 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
   if (!fs::create_directories(partial, error) || error) {
     throw std::runtime_error(directory + ": cannot write the results there (" + error.message() + ")");
   }
+  return partial.string();
+}
+
+void finishResultFolder(const std::string& partial, const std::string& directory) {
+  const fs::path target(directory);
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  if (fs::exists(target)) {
+    const fs::path previous = parent / (target.filename().string() + ".previous");
+    fs::remove_all(previous, error);
+    fs::rename(target, previous, error);
+    if (error)
+      throw std::runtime_error(directory + ": cannot move the earlier results aside (" + error.message() +
+                               ")");
+  }
+  fs::rename(partial, target, error);
+  if (error)
+    throw std::runtime_error(directory + ": cannot put the results in place (" + error.message() + ")");
+}
+
+void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
+                     const RunContext& context) {
+  const fs::path partial = startResultFolder(directory);
+  std::error_code error;
   try {
     writePicture(partial / "expected.png", onPaper(result.expected.ink));
     writePicture(partial / "planned.png", onPaper(result.planned.ink));
@@ -295,17 +318,7 @@ void writeRunOutputs(const std::string& directory, const SessionResult& result, 
     fs::remove_all(partial, error);
     throw;
   }
-  if (fs::exists(target)) {
-    const fs::path previous = parent / (target.filename().string() + ".previous");
-    fs::remove_all(previous, error);
-    fs::rename(target, previous, error);
-    if (error)
-      throw std::runtime_error(directory + ": cannot move the earlier results aside (" + error.message() +
-                               ")");
-  }
-  fs::rename(partial, target, error);
-  if (error)
-    throw std::runtime_error(directory + ": cannot put the results in place (" + error.message() + ")");
+  finishResultFolder(partial.string(), directory);
 }
 
 }  // namespace baxter

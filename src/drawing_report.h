@@ -38,4 +38,12 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
 void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
                      const RunContext& context);
 
+// A fresh, empty folder beside directory (directory.partial-PID) to write
+// results into; throws naming directory when it cannot be made.
+std::string startResultFolder(const std::string& directory);
+
+// Puts a complete partial folder in place as directory; an earlier result
+// is kept as directory.previous. Throws naming directory on failure.
+void finishResultFolder(const std::string& partial, const std::string& directory);
+
 }  // namespace baxter

@@ -1,6 +1,7 @@
 #include "game_session.h"
 
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <istream>
 #include <opencv2/imgproc.hpp>
@@ -71,6 +72,24 @@ void TerminalOpponent::gameOver(const std::string& winner) {
   out_ << (winner == "robot" ? "I won." : winner == "person" ? "You won." : "A draw.") << "\n";
 }
 
+GameSetup defaultGameSetup(const SceneConfig& scene, const BothArms& initial_pose, double control_period) {
+  GameSetup setup;
+  setup.controller.type = ControllerType::kImpedance;
+  GameConfig& config = setup.game;
+  config.session.initial_pose = initial_pose;
+  config.session.sheet = scene.sheet;
+  config.session.contact_force_min = setup.controller.velocity.contact_force_min;
+  config.session.contact_force_max = setup.controller.velocity.contact_force_max;
+  config.picture = config.session.sheet_estimation;
+  for (StrokePlanConfig* planning : {&config.board_planning, &config.mark_planning}) {
+    planning->sheet = scene.sheet;
+    planning->timing.period = control_period;
+  }
+  config.board_planning.timing.max_drawing_speed = 0.05;
+  config.mark_planning.timing.max_drawing_speed = 0.025;
+  return setup;
+}
+
 GameSession::GameSession(RobotBackend& robot, const RobotModel& model, GameConfig config,
                          DrawingController& controller, const SimulationTruth* truth)
     : robot_(robot),
@@ -86,11 +105,20 @@ cv::Mat GameSession::frontView() {
   return warpToFrontView(estimate.last_frame.image, estimate.dot_pixels, config_.session.front_view);
 }
 
-SessionResult GameSession::draw(const std::string& shape, const StrokePlanConfig& planning,
-                                bool only_new_ink) {
+GameDrawing GameSession::draw(const std::string& name, int move, const std::string& shape,
+                              const StrokePlanConfig& planning, bool only_new_ink) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  GameDrawing drawing;
+  drawing.name = name;
+  drawing.move = move;
+  if (truth_) {
+    drawing.have_truth = true;
+    drawing.true_rMo = truth_->trueSheetPose();
+  }
   const StrokePlan plan = planStrokes(shape, planning);
   DrawingSession session(robot_, model_, config_.session, truth_);
-  SessionResult result = session.run(plan.trajectory, controller_);
+  SessionResult& result = drawing.result;
+  result = session.run(plan.trajectory, controller_);
   if (!result.completed) throw std::runtime_error(shape + ": " + result.stop_reason);
   if (only_new_ink) {
     // The drawn picture of this drawing alone: the ink of the front view
@@ -105,7 +133,8 @@ SessionResult GameSession::draw(const std::string& shape, const StrokePlanConfig
     result.drawn = drawnImage(only_new, view, config_.session.ink_threshold);
     result.expected_vs_drawn = compareDrawings(result.expected, result.drawn, view);
   }
-  return result;
+  drawing.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return drawing;
 }
 
 GameResult GameSession::play(Opponent& opponent, const std::function<void(const std::string&)>& progress) {
@@ -123,7 +152,7 @@ GameResult GameSession::play(Opponent& opponent, const std::function<void(const 
   StrokePlanConfig board_planning = config_.board_planning;
   board_planning.centre = board.centre;
   std::snprintf(text, sizeof text, "shape:board:%g", board.size * 1000);
-  GameDrawing board_drawing{"board", 0, draw(text, board_planning, false)};
+  GameDrawing board_drawing = draw("board", 0, text, board_planning, false);
   game.board_front_view = board_drawing.result.drawn_front_view;
   std::snprintf(text, sizeof text, "board drawn: coverage %.2f, chamfer %.2f mm (robot time %.0f s)",
                 board_drawing.result.expected_vs_drawn.coverage,
@@ -146,11 +175,9 @@ GameResult GameSession::play(Opponent& opponent, const std::function<void(const 
       planning.centre = centre;
       std::snprintf(text, sizeof text, "shape:%s:%g", move.mark == Mark::kCross ? "cross" : "circle-mark",
                     board.markSize() * 1000);
-      GameDrawing drawing;
-      drawing.move = move.number;
-      drawing.name = "move " + std::to_string(move.number) + ": " + markName(move.mark) + " in cell " +
-                     cellText(move.cell);
-      drawing.result = draw(text, planning, true);
+      GameDrawing drawing = draw("move " + std::to_string(move.number) + ": " + markName(move.mark) +
+                                     " in cell " + cellText(move.cell),
+                                 move.number, text, planning, true);
       move.front_view = drawing.result.drawn_front_view;
       std::snprintf(text, sizeof text, "move %d: robot %s in cell %d (minimax %+d), coverage %.2f",
                     move.number, markName(move.mark), move.cell + 1, choice.value,

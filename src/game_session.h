@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "controller_config.h"
 #include "drawing_controller.h"
 #include "drawing_session.h"
 #include "move_detection.h"
@@ -80,12 +81,27 @@ struct GameConfig {
   int max_attempts = 3;           // the person is asked this many times for one move
 };
 
+// The game as `baxter-draw play` sets it up, with the controller that draws:
+// the default scenario's operational-space impedance controller (its board
+// and marks come out the best of the four), the board at 0.05 m/s (at the
+// thesis's 0.1 m/s its line ends come short: coverage 0.89 against
+// 0.94-0.98 at the seeds tried) and the marks at the thesis's 0.025 m/s.
+struct GameSetup {
+  GameConfig game;
+  ControllerConfig controller;
+};
+GameSetup defaultGameSetup(const SceneConfig& scene, const BothArms& initial_pose, double control_period);
+
 // One drawing by the robot: the board or a mark. result.drawn and
 // result.expected_vs_drawn hold only the ink this drawing added.
 struct GameDrawing {
   std::string name;  // "board" or "move 3: o in cell 5"
   int move = 0;      // 0 for the board
   SessionResult result;
+  double wall_time_s = 0.0;  // computer time the drawing took
+  // The true sheet pose while it was drawn, when the backend knows it.
+  bool have_truth = false;
+  Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();
 };
 
 struct GameMove {
@@ -122,7 +138,8 @@ class GameSession {
   GameResult play(Opponent& opponent, const std::function<void(const std::string&)>& progress = {});
 
  private:
-  SessionResult draw(const std::string& shape, const StrokePlanConfig& planning, bool only_new_ink);
+  GameDrawing draw(const std::string& name, int move, const std::string& shape,
+                   const StrokePlanConfig& planning, bool only_new_ink);
   cv::Mat frontView();
 
   RobotBackend& robot_;

@@ -11,7 +11,7 @@ if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-pose-finder baxter_pose_finder.cc)
   target_link_libraries(baxter-pose-finder PRIVATE baxter_core)
 
-  add_executable(baxter-draw baxter_draw.cc draw_run.cc)
+  add_executable(baxter-draw baxter_draw.cc draw_run.cc draw_play.cc)
   target_link_libraries(baxter-draw PRIVATE baxter_sim)
 
   add_executable(baxter-bench baxter_bench.cc draw_run.cc)

@@ -1,7 +1,8 @@
 // baxter-draw: the program people run. `camera` renders the scene (the
 // left hand camera's picture of the sheet and an overview of the robot at
 // the table); `strokes` plans a drawing: strokes from an image, an SVG or a
-// built-in shape, ordered and timed, with pictures to check them by.
+// built-in shape, ordered and timed, with pictures to check them by; `run`
+// and `compare` draw scenarios; `play` plays tic-tac-toe against the robot.
 #include <CLI/CLI.hpp>
 #include <thread>
 
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include "draw_play.h"
 #include "draw_run.h"
 
 #include "shapes.h"
@@ -232,6 +234,36 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   compare->add_option("--out", compare_out, "output folder")->required();
 
+  baxter::PlayOptions po;
+  CLI::App* play = app.add_subcommand(
+      "play",
+      "Play tic-tac-toe against the robot (the thesis's section 9): the robot draws the board, then\n"
+      "the game is played to its end, the robot choosing by minimax and drawing its marks, the person's\n"
+      "marks found on the camera's front view of the sheet. In the twin a simulated person plays; on the\n"
+      "robot the person at the terminal says who starts and presses Enter after each move. Cells are\n"
+      "numbered 1 (top-left) to 9 (bottom-right), row by row, as seen in the front view (the board read\n"
+      "from the robot's side). Writes board.png and move_NN_PLAYER.png (the front view after every\n"
+      "move, with move_NN_person_detection.png), game.json (winner and moves), metrics.json (the\n"
+      "drawing metrics of the board and of every mark) and report.html into the output folder.");
+  play->add_option("--first", po.first,
+                   "who starts: robot or person (default: person in the twin; on the robot, asked at the "
+                   "terminal)")
+      ->check(CLI::IsMember({"robot", "person"}));
+  play->add_option("--mark", po.mark, "the person's mark, x or o; the robot plays the other")
+      ->check(CLI::IsMember({"x", "o"}))
+      ->capture_default_str();
+  auto* opponent_option =
+      play->add_option("--opponent", po.opponent,
+                       "the simulated person's play: random, perfect (minimax) or script:CELLS, the person's "
+                       "cells in turn (e.g. script:5,1,9; a scripted cell already taken is an error)")
+          ->capture_default_str();
+  play->add_option("--seed", po.seed, "seed of the twin and of the simulated person")->capture_default_str();
+  play->add_option("--backend", po.backend, "sim (the MuJoCo twin) or ros (the robot)")
+      ->check(CLI::IsMember({"sim", "ros"}))
+      ->capture_default_str();
+  play->add_option("--out", po.out_dir, "output folder")->required();
+  play->add_flag("--quiet", po.quiet, "no progress lines");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (camera->parsed()) return runCamera(out_dir, pose);
@@ -256,6 +288,16 @@ int main(int argc, char** argv) {
       return baxter::compareScenarios(compare_scenarios, compare_runs, compare_jobs, compare_out, self);
     }
     if (strokes->parsed()) return runStrokes(so);
+    if (play->parsed()) {
+      po.opponent_given = opponent_option->count() > 0;
+      const baxter::PlayOutcome outcome = baxter::playGame(po);
+      std::cout << po.out_dir << "/report.html: " << outcome.game["winner"].get<std::string>() << " after "
+                << outcome.game["moves"].size() << " moves, board coverage "
+                << outcome.metrics["board"].value("coverage", 0.0) << ", "
+                << outcome.game.value("robot_time_s", 0.0) << " s robot time in " << outcome.wall_time_s
+                << " s\n";
+      return 0;
+    }
   } catch (const std::exception& e) {
     std::cerr << "baxter-draw: " << e.what() << "\n";
     return 1;
