@@ -83,4 +83,18 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
                 run ${CMAKE_SOURCE_DIR}/scenarios/thesis/cross_torque.yaml --out /proc/baxter-draw/out --quiet)
   baxter_expect(run_errors.bad_field 1 "planning.max_speed: 'fast' is not a number"
                 run ${fixtures}/bad_field.yaml --out ${out}/x)
+
+  # Tic-tac-toe end to end: a scripted person who loses to minimax (the
+  # game test derives the same script from the game's logic), and the
+  # command's refusals.
+  add_test(NAME game.play_end_to_end
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;play;--first;person;--mark;x;--opponent;script:1,2,4;--seed;3;--out;${out}/play;--quiet"
+                   -DOUT_DIR=${out}/play -DEXPECTED_WINNER=robot -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_game_json.cmake)
+  set_tests_properties(game.play_end_to_end PROPERTIES LABELS "regression;matrix" TIMEOUT 300)
+  baxter_expect(game.play_rejects_a_bad_script_cell 1 "script:1,2,x: 'x' is not a cell"
+                play --opponent script:1,2,x --out ${out}/play_bad)
+  baxter_expect(game.play_rejects_a_taken_script_cell 1 "cell 1 is already taken"
+                play --first robot --opponent script:1 --out ${out}/play_taken --quiet)
+  baxter_expect(game.play_ros_backend_not_built 1 "only the simulation backend"
+                play --backend ros --out ${out}/play_ros)
 endif()
