@@ -46,6 +46,30 @@ TEST(MoveDetection, CellOfASheetPointFollowsTheBoardRowByRow) {
   EXPECT_LT((frontViewToSheet(view, view.pixel(p)) - p).norm(), 1e-12);
 }
 
+TEST(MoveDetection, TheTwinsSheetMovesInItsPlaneAndTheCameraEstimateFollowsIt) {
+  MujocoTwin twin(TwinConfig{});
+  const Eigen::Isometry3d before = twin.trueSheetPose();
+  const Eigen::Vector2d shift(0.008, -0.006);
+  const double rotation = 0.03;
+  twin.moveSheetInPlane(shift, rotation);
+  const Eigen::Isometry3d after = twin.trueSheetPose();
+  EXPECT_LT((after.translation() - before * Eigen::Vector3d(shift.x(), shift.y(), 0)).norm(), 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle(), rotation, 1e-9);
+  EXPECT_NEAR((before.linear().transpose() * after.linear()).col(2).z(), 1.0, 1e-12);  // still in its plane
+  const ArmChain camera = twin.scene().robot().armChain("base", "left_hand_camera");
+  const SheetEstimate estimate = estimateSheetPose(twin, camera, twin.config().scene.sheet);
+  EXPECT_LT((estimate.rMo.translation() - after.translation()).norm(), 0.002);
+  EXPECT_LT(Eigen::AngleAxisd(estimate.rMo.linear().transpose() * after.linear()).angle(), 0.005);
+  // Ink added by hand lands in the truth image and on the paper the camera sees.
+  HandDrawnMark dot;
+  dot.stroke_width = 0.005;
+  dot.strokes = {{Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.02, 0.0)}};
+  twin.addInk(handDrawnMarkMask(dot, twin));
+  const cv::Point2d pixel = twin.scene().paperPixel(Eigen::Vector2d(0.01, 0.0));
+  EXPECT_EQ(twin.inkImage().at<unsigned char>(cvRound(pixel.y), cvRound(pixel.x)), 255);
+  EXPECT_LT(frontViewOf(twin).at<unsigned char>(FrontView{}.pixel(Eigen::Vector2d(0.01, 0.0))), 100);
+}
+
 TEST(MoveDetection, FindsACircleOnSyntheticFrontViews) {
   const FrontView view;
   const TicTacToeBoard board;
