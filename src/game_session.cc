@@ -80,7 +80,7 @@ GameSetup defaultGameSetup(const SceneConfig& scene, const BothArms& initial_pos
   config.session.sheet = scene.sheet;
   config.session.contact_force_min = setup.controller.velocity.contact_force_min;
   config.session.contact_force_max = setup.controller.velocity.contact_force_max;
-  config.picture = config.session.sheet_estimation;
+  config.move_pictures = config.session.sheet_estimation;
   for (StrokePlanConfig* planning : {&config.board_planning, &config.mark_planning}) {
     planning->sheet = scene.sheet;
     planning->timing.period = control_period;
@@ -101,7 +101,7 @@ GameSession::GameSession(RobotBackend& robot, const RobotModel& model, GameConfi
 
 cv::Mat GameSession::frontView() {
   const SheetEstimate estimate =
-      estimateSheetPose(robot_, camera_chain_, config_.session.sheet, config_.picture);
+      estimateSheetPose(robot_, camera_chain_, config_.session.sheet, config_.move_pictures);
   return warpToFrontView(estimate.last_frame.image, estimate.dot_pixels, config_.session.front_view);
 }
 

@@ -77,8 +77,8 @@ struct GameConfig {
   StrokePlanConfig board_planning;  // the board's speeds (its centre and size come from board)
   StrokePlanConfig mark_planning;   // the marks'
   MoveDetectionConfig detection;
-  SheetEstimationConfig picture;  // the pictures of the person's moves
-  int max_attempts = 3;           // the person is asked this many times for one move
+  SheetEstimationConfig move_pictures;  // the pictures before and after the person's moves
+  int max_attempts = 3;                 // the person is asked this many times for one move
 };
 
 // The game as `baxter-draw play` sets it up, with the controller that draws:

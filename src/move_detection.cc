@@ -80,14 +80,16 @@ MoveDetection detectMove(const cv::Mat& before, const cv::Mat& after, const Fron
   const double scale = (view.px_per_mm / config.band_px_per_mm) * (view.px_per_mm / config.band_px_per_mm);
   const double min_area = config.min_contour_area_px * scale, max_area = config.max_contour_area_px * scale;
   const double cell_px = board.cellSize() * 1000 * view.px_per_mm;
-  double largest = 0.0, smallest_too_large = 0.0;
+  double largest = 0.0;           // of the contours that fit in a cell
+  double largest_spanning = 0.0;  // of the others
   for (const std::vector<cv::Point>& contour : contours) {
     const cv::Rect box = cv::boundingRect(contour);
-    if (box.width > cell_px || box.height > cell_px) continue;  // no mark: a line's sliver or several cells
     const double area = cv::contourArea(contour);
+    if (box.width > cell_px || box.height > cell_px) {  // no mark: a line's sliver or over several cells
+      largest_spanning = std::max(largest_spanning, area);
+      continue;
+    }
     largest = std::max(largest, area);
-    if (area > max_area && (smallest_too_large == 0.0 || area < smallest_too_large))
-      smallest_too_large = area;
     if (area < min_area || area > max_area) continue;
     const cv::Moments m = cv::moments(contour);
     if (m.m00 <= 0) continue;
@@ -102,7 +104,12 @@ MoveDetection detectMove(const cv::Mat& before, const cv::Mat& after, const Fron
     const double faint_mm2 =
         cv::countNonZero(changeMask(difference, config.faint_threshold, view, sliver_px)) * mm2_per_px;
     d.contour_area_px = largest;
-    if (evident_mm2 >= config.min_change_area_mm2 && smallest_too_large > 0 && largest > max_area) {
+    if (evident_mm2 >= config.min_change_area_mm2 && largest_spanning >= min_area && largest < min_area) {
+      d.status = MoveDetectionStatus::kTooLarge;
+      std::snprintf(text, sizeof text,
+                    "the mark spreads over more than one cell (outline %.0f px): draw it inside one cell",
+                    largest_spanning);
+    } else if (evident_mm2 >= config.min_change_area_mm2 && largest > max_area) {
       d.status = MoveDetectionStatus::kTooLarge;
       std::snprintf(text, sizeof text,
                     "the mark is too large (outline %.0f px, at most %.0f): keep it well inside one cell",

@@ -86,6 +86,16 @@ TEST(MoveDetection, FindsACircleOnSyntheticFrontViews) {
   taken.cells[7] = Mark::kCross;
   EXPECT_EQ(detectMove(before, after, view, board, taken).status, MoveDetectionStatus::kCellTaken);
   EXPECT_EQ(detectMove(before, before, view, board, taken).status, MoveDetectionStatus::kNothing);
+  // A circle over four cells, and one in a cell but with outlines beyond the band.
+  cv::Mat across = before.clone();
+  cv::circle(across, view.pixel(board.centre + Eigen::Vector2d(0.025, 0.025)), 60, cv::Scalar(30), 7);
+  const MoveDetection wide = detectMove(before, across, view, board, GameBoard{});
+  EXPECT_EQ(wide.status, MoveDetectionStatus::kTooLarge) << wide.message;
+  EXPECT_NE(wide.message.find("more than one cell"), std::string::npos) << wide.message;
+  cv::Mat big = before.clone();
+  cv::circle(big, centre, 40, cv::Scalar(30), 3);
+  const MoveDetection large = detectMove(before, big, view, board, GameBoard{});
+  EXPECT_EQ(large.status, MoveDetectionStatus::kTooLarge) << large.message;
 }
 
 // 50 seeded hand-drawn marks, crosses and circles alternately, on six
