@@ -21,9 +21,9 @@ struct MoveDetectionConfig {
   int canny_aperture = 3;
   // The thesis keeps contours of 900 to 3000 px. It gives no scale for its
   // front view; the band is taken at the project's own front-view scale of
-  // 2 px/mm, where it holds the outlines of marks about 2 to 3.5 cm across
-  // drawn with a thick pen (a 3 cm circle encloses about 2800 px, the outline
-  // of a 3 cm cross with 4 mm strokes about 1300 px), and is scaled with the
+  // 2 px/mm, where it holds the outlines of marks about 2.5 to 3.3 cm across
+  // drawn with a 3-5 mm pen (measured in the twin: crosses 960-1750 px,
+  // circles 1200-3000 px by their inner outline), and is scaled with the
   // square of the front view's px_per_mm.
   double min_contour_area_px = 900.0;
   double max_contour_area_px = 3000.0;
