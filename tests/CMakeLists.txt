@@ -112,6 +112,12 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
                 play --opponent script:1,2,x --out ${out}/play_bad)
   baxter_expect(game.play_rejects_a_taken_script_cell 1 "cell 1 is already taken"
                 play --first robot --opponent script:1 --out ${out}/play_taken --quiet)
-  baxter_expect(game.play_ros_backend_not_built 1 "only the simulation backend"
-                play --backend ros --out ${out}/play_ros)
+  if(BAXTER_WITH_ROS)
+    # A game on the robot needs a person at a terminal; ctest gives none.
+    baxter_expect(game.play_ros_needs_a_terminal 1 "needs the person at a terminal"
+                  play --backend ros --out ${out}/play_ros)
+  else()
+    baxter_expect(game.play_ros_backend_not_built 1 "has no ROS backend"
+                  play --backend ros --out ${out}/play_ros)
+  endif()
 endif()

@@ -20,6 +20,11 @@
 #include "mujoco_twin.h"
 #include "simulated_person.h"
 #include "text_file.h"
+#ifdef BAXTER_HAVE_ROS
+#include <unistd.h>
+
+#include "ros_backend.h"
+#endif
 
 namespace baxter {
 
@@ -33,8 +38,34 @@ PlayBackend openBackend(const std::string& name, const TwinConfig& config) {
     backend.robot = std::move(twin);
     return backend;
   }
+#ifdef BAXTER_HAVE_ROS
+  if (name == "ros") {
+    // A game on the robot needs the person at a terminal: to confirm the
+    // motion, to say who starts, and to tell when a move is made.
+    if (!isatty(fileno(stdin))) {
+      throw std::runtime_error(
+          "--backend ros: a game on the robot needs the person at a terminal (stdin is not one)");
+    }
+    RosBackendOptions ros_options;
+    ros_options.control_period = config.control_period;
+    std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros_options);
+    std::cerr << "baxter-draw: " << robot->description()
+              << " will move both arms to their drawing pose and draw "
+              << "the board and its marks with the right arm. Is the space around the robot clear? Type yes: "
+              << std::flush;
+    std::string answer;
+    std::getline(std::cin, answer);
+    if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
+    robot->enable();
+    backend.model = &robot->model();
+    backend.robot = std::move(robot);
+    return backend;
+  }
+  (void)config;
+#endif
   throw std::runtime_error("--backend " + name +
-                           ": this build has only the simulation backend (the ROS backend is not built yet)");
+                           ": this build has no ROS backend (roscpp was not found when it was configured; "
+                           "tools/install-dependencies.sh installs it, then rebuild)");
 }
 
 namespace {
@@ -166,7 +197,7 @@ PlayOutcome playGame(const PlayOptions& options) {
     TwinConfig twin_config;
     twin_config.seed = options.seed;
     PlayBackend backend = openBackend(options.backend, twin_config);
-    const RobotModel model = RobotModel::fromUrdfFile(defaultUrdfPath());
+    const RobotModel model = backend.model ? *backend.model : RobotModel::fromUrdfFile(defaultUrdfPath());
     const JointPoses poses = JointPoses::load(defaultPosesPath());
 
     const GameSetup setup =

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "robot_backend.h"
+#include "robot_model.h"
 #include "twin_config.h"
 
 namespace baxter {
@@ -30,7 +31,8 @@ struct PlayOptions {
 // not built yet and throws the same error as run.
 struct PlayBackend {
   std::unique_ptr<RobotBackend> robot;
-  MujocoTwin* twin = nullptr;  // the same object when it is the twin, else null
+  MujocoTwin* twin = nullptr;         // the same object when it is the twin, else null
+  const RobotModel* model = nullptr;  // the robot's own model (its /robot_description) on ROS, else null
 };
 PlayBackend openBackend(const std::string& name, const TwinConfig& config);
 
