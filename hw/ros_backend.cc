@@ -52,15 +52,14 @@ const char* const kNeededFrames[] = {"right_pen_tip", "left_hand_camera"};
 std::string urdfOrigin(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d ypr = pose.linear().eulerAngles(2, 1, 0);  // URDF rpy: R = Rz(y) Ry(p) Rx(r)
   std::ostringstream out;
-  out.precision(9);
+  out.precision(17);
   out << "<origin xyz=\"" << pose.translation().x() << " " << pose.translation().y() << " "
       << pose.translation().z() << "\" rpy=\"" << ypr[2] << " " << ypr[1] << " " << ypr[0] << "\"/>";
   return out.str();
 }
 
-// The robot's own description with the frames it lacks (the pen is this
-// project's) taken from models/baxter.urdf, each fixed to its nearest
-// ancestor that the robot has.
+}  // namespace
+
 std::string withProjectFrames(const std::string& robot_xml, const RobotModel& robot,
                               const RobotModel& project, std::vector<std::string>& grafted) {
   std::string extra;
@@ -85,8 +84,6 @@ std::string withProjectFrames(const std::string& robot_xml, const RobotModel& ro
   if (end == std::string::npos) throw std::runtime_error("/robot_description: no </robot>");
   return robot_xml.substr(0, end) + extra + robot_xml.substr(end);
 }
-
-}  // namespace
 
 struct RosBaxter::Impl {
   RosBackendOptions options;

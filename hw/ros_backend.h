@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "drawing_session.h"
 #include "pen_trajectory.h"
@@ -42,6 +43,13 @@ struct RosLoopFigures {
   double max_state_age_ms = 0.0;  // the oldest joint state a tick read
   bool realtime = false;          // the loop ran on the real-time scheduler
 };
+
+// The robot's own description (robot_xml, loaded as robot) with the frames
+// the drawing needs and it lacks (right_pen_tip, left_hand_camera: the pen
+// is this project's) taken from the project's model, each fixed to its
+// nearest ancestor that the robot has; grafted names what was added.
+std::string withProjectFrames(const std::string& robot_xml, const RobotModel& robot,
+                              const RobotModel& project, std::vector<std::string>& grafted);
 
 class RosBaxter : public RobotBackend {
  public:

@@ -11,7 +11,10 @@
 #include <gtest/gtest.h>
 #include <ros/message_traits.h>
 
+#include "model_files.h"
+#include "ros_backend.h"
 #include "ros_conversions.h"
+#include "text_file.h"
 
 namespace baxter {
 namespace {
@@ -95,6 +98,42 @@ TEST(Conversions, PicturesSurviveTheImageMessage) {
   EXPECT_EQ(swapped.at<cv::Vec3b>(1, 2)[0], picture.at<cv::Vec3b>(1, 2)[2]);
   message.encoding = "16UC1";
   EXPECT_TRUE(imageToBgr(message).empty());
+}
+
+TEST(Description, AFrameTheRobotLacksIsGraftedWhereTheProjectHasIt) {
+  // A robot's own description without this project's pen: the pen tip comes
+  // from models/, fixed where the project's model has it.
+  const std::string full = readTextFile(defaultUrdfPath(), "the URDF");
+  std::string robot_xml = full;
+  for (const std::string name : {"right_pen_tip", "right_pen"}) {
+    const std::string joint = "<joint name=\"" + name + "_joint\"";
+    const size_t j = robot_xml.find(joint);
+    ASSERT_NE(j, std::string::npos) << name;
+    robot_xml.erase(j, robot_xml.find("</joint>", j) + 8 - j);
+    const std::string link = "<link name=\"" + name + "\"";
+    const size_t l = robot_xml.find(link);
+    ASSERT_NE(l, std::string::npos) << name;
+    const size_t self_closing = robot_xml.find("/>", l), closing = robot_xml.find("</link>", l);
+    const size_t open_end = robot_xml.find('>', l);
+    const size_t end = robot_xml[open_end - 1] == '/' ? self_closing + 2 : closing + 7;
+    robot_xml.erase(l, end - l);
+  }
+  const RobotModel project = RobotModel::fromUrdfFile(defaultUrdfPath());
+  const RobotModel robot = RobotModel::fromUrdfString(robot_xml, "robot");
+  ASSERT_FALSE(robot.hasLink("right_pen_tip"));
+  std::vector<std::string> grafted;
+  const RobotModel joined =
+      RobotModel::fromUrdfString(withProjectFrames(robot_xml, robot, project, grafted), "joined");
+  ASSERT_EQ(grafted.size(), 1u);
+  EXPECT_EQ(grafted[0], "right_pen_tip (on right_gripper_base)");
+  const ArmChain a = project.armChain("base", "right_pen_tip"), b = joined.armChain("base", "right_pen_tip");
+  JointVector q;
+  q << 0.3, -0.4, 0.2, 1.1, -0.3, 0.9, 0.5;
+  EXPECT_LT((a.tipPose(q).matrix() - b.tipPose(q).matrix()).norm(), 1e-9);
+  // Nothing is added to a description that has every frame.
+  grafted.clear();
+  EXPECT_EQ(withProjectFrames(full, project, project, grafted), full);
+  EXPECT_TRUE(grafted.empty());
 }
 
 }  // namespace
