@@ -20,17 +20,22 @@ void JointTorqueController::resetLaw(const RobotState& state) {
   velocity_.setZero();
 }
 
-ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const PenForceEstimate&,
+ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const PenForceEstimate& force,
                                                 ControlOutput& output) noexcept {
   const JointTorqueConfig& c = config().joint_torque;
   const JointVector& q = input.state.right.position;
   if (!ik_.step(input.target, input.period)) return ControlStatus::kNonFiniteValue;
   const JointVector& q_desired = ik_.state().position;
   const double tau = c.velocity_filter_time_constant;
-  const double share = tau > 0 ? 1.0 - std::exp(-input.period / tau) : 1.0;
-  velocity_ += share * ((q - previous_position_) / input.period - velocity_);
+  // Differences between measurements, not ticks (over ROS a tick may read
+  // the same joint state again).
+  const double dt = force.measurementStep();
+  if (dt > 0) {
+    const double share = tau > 0 ? 1.0 - std::exp(-dt / tau) : 1.0;
+    velocity_ += share * ((q - previous_position_) / dt - velocity_);
+    previous_position_ = q;
+  }
   const JointVector& dq = velocity_;
-  previous_position_ = q;
 
   JointVector torque = stiffness_.cwiseProduct(q_desired - q) - damping_.cwiseProduct(dq);
   if (input.target.drawing) {
