@@ -1,13 +1,10 @@
 #include "ros_bench.h"
 
-#include <arpa/inet.h>
 #include <baxter_core_msgs/JointCommand.h>
-#include <netinet/in.h>
 #include <ros/master.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,29 +23,6 @@ namespace baxter {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int freeLoopbackPort() {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bind(s, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t length = sizeof address;
-  getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
-  close(s);
-  return ntohs(address.sin_port);
-}
-
-bool listening(int port) {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  const bool open = connect(s, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  close(s);
-  return open;
-}
 
 pid_t spawn(const std::vector<std::string>& argv) {
   const pid_t pid = fork();
@@ -87,12 +61,12 @@ RosRoundTrip measureRosRoundTrip(const std::string& program, const std::string& 
     const int port = colon == std::string::npos ? 11311 : std::atoi(uri.c_str() + colon + 1);
     const bool loopback =
         uri.find("127.0.0.1") != std::string::npos || uri.find("localhost") != std::string::npos;
-    if (!loopback || !listening(port)) {
+    if (!loopback || !loopbackPortOpen(port)) {
       const int free = freeLoopbackPort();
       uri = "http://127.0.0.1:" + std::to_string(free);
       setenv("ROS_MASTER_URI", uri.c_str(), 1);
       master = spawn({"rosmaster", "--core", "-p", std::to_string(free)});
-      for (int i = 0; i < 300 && !listening(free); ++i)
+      for (int i = 0; i < 300 && !loopbackPortOpen(free); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       figures.private_master = true;
     }

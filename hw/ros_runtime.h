@@ -28,6 +28,11 @@ bool requestRealtimeScheduling(int priority);
 // Whether Ctrl-C (or SIGTERM) was pressed since startRos.
 bool stopRequested();
 
+// A TCP port on 127.0.0.1 that nobody listens on now, and whether someone
+// listens on one (for a private rosmaster).
+int freeLoopbackPort();
+bool loopbackPortOpen(int port);
+
 // Leaves roscpp (at the end of a program).
 void stopRos();
 

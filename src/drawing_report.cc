@@ -123,6 +123,21 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
   return violations;
 }
 
+std::string htmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
 namespace {
 
 void writePicture(const fs::path& path, const cv::Mat& image) {
@@ -204,21 +219,6 @@ std::string plotScript(double band_low, double band_high) {
        "set output 'plot_torques.png'\nset title 'Commanded joint torques'\nset ylabel 'N m'\n"
        "plot for [i=0:6] 'plot_data.csv' using 1:(column(30+i)) with lines title word(names, i+1)\n";
   return g.str();
-}
-
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 std::string reportHtml(const nlohmann::json& metrics, const RunContext& context, bool have_plots) {

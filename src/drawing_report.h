@@ -27,6 +27,9 @@ struct RunContext {
   Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();
 };
 
+// Text made safe inside HTML.
+std::string htmlEscape(const std::string& text);
+
 // The numbers of metrics.json.
 nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& context);
 

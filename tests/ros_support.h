@@ -3,11 +3,8 @@
 // processes with their output kept.
 #pragma once
 
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "ros_runtime.h"
+
 #ifndef BAXTER_BIN_DIR
 #error "BAXTER_BIN_DIR must name the folder of the built programs"
 #endif
@@ -29,30 +28,8 @@ namespace baxter::test {
 
 namespace fs = std::filesystem;
 
-// A TCP port nobody listens on now.
-inline int freePort() {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  bind(s, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t length = sizeof address;
-  getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
-  close(s);
-  return ntohs(address.sin_port);
-}
-
-inline bool portOpen(int port) {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  const bool open = connect(s, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  close(s);
-  return open;
-}
+inline int freePort() { return freeLoopbackPort(); }
+inline bool portOpen(int port) { return loopbackPortOpen(port); }
 
 inline std::string program(const std::string& name) { return std::string(BAXTER_BIN_DIR) + "/" + name; }
 

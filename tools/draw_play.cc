@@ -76,21 +76,6 @@ Mark markFromName(const std::string& name) {
   throw std::runtime_error("--mark " + name + ": give x or o");
 }
 
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::string fixed(double value, int precision) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", precision, value);
