@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "joint_move.h"
 #include "pose_solver.h"
 
 namespace baxter {
@@ -63,20 +64,15 @@ void DrawingSession::moveRightArmTo(const JointVector& target,
                                     const std::string& phase) {
   RobotState state;
   readChecked(state);
-  const JointVector start = state.right.position;
-  // A minimum-jerk joint move: a compliant arm lags behind abrupt starts.
-  const double distance = (target - start).cwiseAbs().maxCoeff();
-  const double duration = std::max(1.0, 1.875 * distance / config_.move_joint_speed);
-  const int ticks = static_cast<int>(duration / robot_.controlPeriod());
-  robot_.setPositionSpeedRatio(ArmSide::kRight, 1.0);
-  for (int t = 1; t <= ticks; ++t) {
-    const double u = static_cast<double>(t) / ticks;
-    const double s = u * u * u * (10 - 15 * u + 6 * u * u);
-    robot_.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
-    robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
-    waitChecked();
-    if (progress && t % 250 == 0) progress({phase, u, robot_.time()});
-  }
+  JointMove move;
+  move.seconds = minimumJerkDuration(state.right.position, target, config_.move_joint_speed, 1.0);
+  move.left_hold = config_.initial_pose.left;
+  move.each_tick = [&](int t, int ticks) {
+    RobotState now;
+    readChecked(now);
+    if (progress && t % 250 == 0) progress({phase, static_cast<double>(t) / ticks, robot_.time()});
+  };
+  moveRightArm(robot_, target, move);
   hold(config_.settle_time);
 }
 

@@ -1,5 +1,7 @@
 #include "haptic_sheet.h"
 
+#include "joint_move.h"
+
 #include <stdexcept>
 
 #include "pose_solver.h"
@@ -37,17 +39,11 @@ void moveTo(RobotBackend& robot, const JointVector& target, const JointVector& l
             double joint_speed) {
   RobotState state;
   robot.read(state);
-  const JointVector start = state.right.position;
-  const double duration = std::max(0.8, 1.875 * (target - start).cwiseAbs().maxCoeff() / joint_speed);
-  const int ticks = static_cast<int>(duration / robot.controlPeriod());
-  robot.setPositionSpeedRatio(ArmSide::kRight, 1.0);
-  for (int t = 1; t <= ticks + 250; ++t) {
-    const double u = std::min(1.0, static_cast<double>(t) / ticks);
-    const double s = u * u * u * (10 - 15 * u + 6 * u * u);
-    robot.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
-    robot.write(ArmSide::kLeft, {CommandMode::kPosition, left_hold});
-    robot.waitForNextTick();
-  }
+  JointMove move;
+  move.seconds = minimumJerkDuration(state.right.position, target, joint_speed, 0.8);
+  move.hold_ticks = 250;
+  move.left_hold = left_hold;
+  moveRightArm(robot, target, move);
 }
 
 }  // namespace

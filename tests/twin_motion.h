@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include "joint_move.h"
 #include "mujoco_twin.h"
 #include "pose_solver.h"
 
@@ -30,18 +31,12 @@ inline void moveRightArm(MujocoTwin& twin, const JointVector& target, double sec
                          const std::function<void()>& each_tick = {}, bool smooth = true) {
   RobotState state;
   twin.read(state);
-  const JointVector start = state.right.position;
-  const JointVector left = state.left.position;
-  twin.setPositionSpeedRatio(ArmSide::kRight, 1.0);
-  const int ticks = std::max(1, static_cast<int>(seconds / twin.controlPeriod()));
-  for (int t = 1; t <= ticks; ++t) {
-    const double u = static_cast<double>(t) / ticks;
-    const double s = smooth ? u * u * u * (10 - 15 * u + 6 * u * u) : u;
-    twin.write(ArmSide::kRight, {CommandMode::kPosition, start + (target - start) * s});
-    twin.write(ArmSide::kLeft, {CommandMode::kPosition, left});
-    twin.waitForNextTick();
-    if (each_tick) each_tick();
-  }
+  JointMove move;
+  move.seconds = seconds;
+  move.minimum_jerk = smooth;
+  move.left_hold = state.left.position;
+  if (each_tick) move.each_tick = [&each_tick](int, int) { each_tick(); };
+  baxter::moveRightArm(twin, target, move);
 }
 
 // Holds both arms where they are commanded for seconds.
