@@ -7,28 +7,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "test_support.h"
 #include "twin_scene.h"
 
 namespace baxter {
 namespace {
 
-// Centroids of dark, compact blobs of a plausible dot size.
-std::vector<Eigen::Vector2d> darkBlobs(const cv::Mat& bgr, int min_area, int max_area) {
-  cv::Mat grey, dark, labels, stats, centroids;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, dark, 80, 255, cv::THRESH_BINARY_INV);
-  const int count = cv::connectedComponentsWithStats(dark, labels, stats, centroids);
-  std::vector<Eigen::Vector2d> blobs;
-  for (int i = 1; i < count; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    const double fill = static_cast<double>(area) / (w * h);
-    if (area >= min_area && area <= max_area && fill > 0.6) {
-      blobs.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
-    }
-  }
-  return blobs;
-}
+using test::darkBlobs;
 
 // Where the core's models put a sheet point in the left hand camera image.
 Eigen::Vector2d expectedPixel(const TwinScene& scene, const Eigen::Vector3d& sheet_point) {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 
+#include "test_support.h"
 #include "twin_motion.h"
 
 namespace baxter {
@@ -182,18 +183,7 @@ namespace baxter {
 namespace {
 
 // Centroids of the four dots in a frame (dark compact blobs of dot size).
-std::vector<Eigen::Vector2d> dotCentroids(const cv::Mat& bgr) {
-  cv::Mat grey, dark, labels, stats, centroids;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, dark, 80, 255, cv::THRESH_BINARY_INV);
-  const int count = cv::connectedComponentsWithStats(dark, labels, stats, centroids);
-  std::vector<Eigen::Vector2d> dots;
-  for (int i = 1; i < count; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (area >= 20 && area <= 400) dots.emplace_back(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
-  }
-  return dots;
-}
+std::vector<Eigen::Vector2d> dotCentroids(const cv::Mat& bgr) { return test::darkBlobs(bgr, 20, 400); }
 
 Eigen::Vector2d nearestDot(const std::vector<Eigen::Vector2d>& dots, const Eigen::Vector2d& p) {
   Eigen::Vector2d best = dots.front();
