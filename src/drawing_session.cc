@@ -62,10 +62,9 @@ void DrawingSession::hold(double seconds) {
 void DrawingSession::moveRightArmTo(const JointVector& target,
                                     const std::function<void(const SessionProgress&)>& progress,
                                     const std::string& phase) {
-  RobotState state;
-  readChecked(state);
   JointMove move;
-  move.seconds = minimumJerkDuration(state.right.position, target, config_.move_joint_speed, 1.0);
+  move.seconds = 1.0;
+  move.joint_speed = config_.move_joint_speed;
   move.left_hold = config_.initial_pose.left;
   move.each_tick = [&](int t, int ticks) {
     RobotState now;

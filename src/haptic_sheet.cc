@@ -37,10 +37,9 @@ namespace {
 
 void moveTo(RobotBackend& robot, const JointVector& target, const JointVector& left_hold,
             double joint_speed) {
-  RobotState state;
-  robot.read(state);
   JointMove move;
-  move.seconds = minimumJerkDuration(state.right.position, target, joint_speed, 0.8);
+  move.seconds = 0.8;
+  move.joint_speed = joint_speed;
   move.hold_ticks = 250;
   move.left_hold = left_hold;
   moveRightArm(robot, target, move);

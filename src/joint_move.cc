@@ -15,7 +15,10 @@ void moveRightArm(RobotBackend& robot, const JointVector& target, const JointMov
   RobotState state;
   robot.read(state);
   const JointVector start = state.right.position;
-  const int ticks = std::max(1, static_cast<int>(move.seconds / robot.controlPeriod()));
+  const double seconds = move.joint_speed > 0
+                             ? minimumJerkDuration(start, target, move.joint_speed, move.seconds)
+                             : move.seconds;
+  const int ticks = std::max(1, static_cast<int>(seconds / robot.controlPeriod()));
   robot.setPositionSpeedRatio(ArmSide::kRight, 1.0);
   for (int t = 1; t <= ticks + move.hold_ticks; ++t) {
     const double u = std::min(1.0, static_cast<double>(t) / ticks);

@@ -20,7 +20,10 @@ double minimumJerkDuration(const JointVector& from, const JointVector& to, doubl
                            double min_seconds);
 
 struct JointMove {
-  double seconds = 1.0;                         // of the move itself
+  // The move's duration: seconds, or, when joint_speed is set, the
+  // minimum-jerk duration for that peak joint speed and at least seconds.
+  double seconds = 1.0;
+  double joint_speed = 0.0;                     // rad/s (0: seconds alone)
   int hold_ticks = 0;                           // ticks more at the target
   bool minimum_jerk = true;                     // false: constant speed
   JointVector left_hold = JointVector::Zero();  // where the left arm is held
