@@ -68,7 +68,7 @@ void PenForceEstimate::update(const RobotState& state, const Eigen::Isometry3d& 
   filtered_ += filterShare(dt, config_.filter_time_constant) * (staticForce(state, dt) - filtered_);
   const bool still = state.endpoint.twist.head<3>().norm() < config_.tare_speed_max;
   if (config_.tare_while_pen_up && pen_up && still && (filtered_ - bias_).norm() < config_.tare_gate) {
-    bias_ += filterShare(period, config_.tare_time_constant) * (filtered_ - bias_);
+    bias_ += filterShare(dt, config_.tare_time_constant) * (filtered_ - bias_);
   }
   // Eq. 25: rotation only.
   force_in_sheet_ = rMo.linear().transpose() * (filtered_ - bias_);
