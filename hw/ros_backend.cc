@@ -35,17 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* const kJointStatesTopic = "/robot/joint_states";
-const char* const kRobotStateTopic = "/robot/state";
-const char* const kEnableTopic = "/robot/set_super_enable";
-const char* const kPublishRateTopic = "/robot/joint_state_publish_rate";
-const char* const kImageTopic = "/cameras/left_hand_camera/image";
-const char* const kCameraInfoTopic = "/cameras/left_hand_camera/camera_info";
-
-std::string limbTopic(ArmSide side, const std::string& leaf) {
-  return std::string("/robot/limb/") + sideName(side) + "/" + leaf;
-}
-
 // The frames the drawing needs, and where they hang on the robot.
 const char* const kNeededFrames[] = {"right_pen_tip", "left_hand_camera"};
 
@@ -97,7 +86,7 @@ struct RosBaxter::Impl {
   std::optional<RobotModel> model;
   std::string model_source;
   std::optional<ArmChain> pen_chain;
-  JointVector lower[2], upper[2], velocity_limit[2], effort_limit[2];
+  ArmLimits limits[2];
 
   // Written by the callbacks (spinner thread), read by the control thread.
   mutable std::mutex mutex;
@@ -141,7 +130,7 @@ struct RosBaxter::Impl {
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& m) {
-    record(kJointStatesTopic, *m);
+    record(topic::kJointStates, *m);
     std::lock_guard<std::mutex> lock(mutex);
     bool updated = false;
     for (int s = 0; s < 2; ++s) {
@@ -168,7 +157,7 @@ struct RosBaxter::Impl {
   }
 
   void onRobotState(const baxter_core_msgs::AssemblyState::ConstPtr& m) {
-    record(kRobotStateTopic, *m);
+    record(topic::kRobotState, *m);
     std::lock_guard<std::mutex> lock(mutex);
     robot_state = *m;
     have_robot_state = true;
@@ -195,7 +184,7 @@ struct RosBaxter::Impl {
 
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    if (!have_camera_info) record(kCameraInfoTopic, *m);
+    if (!have_camera_info) record(topic::kLeftHandCameraInfo, *m);
     camera_info = *m;
     have_camera_info = true;
   }
@@ -263,17 +252,17 @@ struct RosBaxter::Impl {
       robot = robot_state;
     }
     if (state_age > options.stale_after) {
-      reason << "no joint states on " << kJointStatesTopic << " for " << state_age << " s (more than "
+      reason << "no joint states on " << topic::kJointStates << " for " << state_age << " s (more than "
              << options.stale_after << " s): the robot or its driver stopped";
       stop(reason.str());
     } else if (camera_age > options.camera_silent_after) {
-      reason << "no picture on " << kImageTopic << " for " << camera_age << " s (more than "
+      reason << "no picture on " << topic::kLeftHandImage << " for " << camera_age << " s (more than "
              << options.camera_silent_after << " s): the hand camera is silent";
       stop(reason.str());
     } else if (robot.stopped) {
       stop("the robot is e-stopped (" + estopText(robot) + ")");
     } else if (robot.error) {
-      stop("the robot reports an error on " + std::string(kRobotStateTopic));
+      stop("the robot reports an error on " + std::string(topic::kRobotState));
     } else if (enabled_by_us && !robot.enabled) {
       stop("the robot was disabled");
     }
@@ -302,12 +291,12 @@ std::unique_ptr<RosBaxter> RosBaxter::connect(const RosBackendOptions& options) 
   r.node = std::make_unique<ros::NodeHandle>();
   ros::NodeHandle& n = *r.node;
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  r.joint_sub = n.subscribe(kJointStatesTopic, 10, &Impl::onJointStates, &r, fast);
-  r.state_sub = n.subscribe(kRobotStateTopic, 10, &Impl::onRobotState, &r);
+  r.joint_sub = n.subscribe(topic::kJointStates, 10, &Impl::onJointStates, &r, fast);
+  r.state_sub = n.subscribe(topic::kRobotState, 10, &Impl::onRobotState, &r);
   r.gravity_sub =
       n.subscribe(limbTopic(ArmSide::kRight, "gravity_compensation_torques"), 10, &Impl::onGravity, &r, fast);
-  r.image_sub = n.subscribe(kImageTopic, 2, &Impl::onImage, &r);
-  r.info_sub = n.subscribe(kCameraInfoTopic, 2, &Impl::onCameraInfo, &r);
+  r.image_sub = n.subscribe(topic::kLeftHandImage, 2, &Impl::onImage, &r);
+  r.info_sub = n.subscribe(topic::kLeftHandCameraInfo, 2, &Impl::onCameraInfo, &r);
   r.endpoint_sub = n.subscribe<baxter_core_msgs::EndpointState>(
       limbTopic(ArmSide::kRight, "endpoint_state"), 10,
       [&r](const baxter_core_msgs::EndpointState::ConstPtr& m) {
@@ -322,8 +311,8 @@ std::unique_ptr<RosBaxter> RosBaxter::connect(const RosBackendOptions& options) 
     r.command[s].names.assign(armJointNames(side).begin(), armJointNames(side).end());
     r.index[s].fill(-1);
   }
-  r.enable_pub = n.advertise<std_msgs::Bool>(kEnableTopic, 1, true);
-  r.rate_pub = n.advertise<std_msgs::UInt16>(kPublishRateTopic, 1, true);
+  r.enable_pub = n.advertise<std_msgs::Bool>(topic::kEnable, 1, true);
+  r.rate_pub = n.advertise<std_msgs::UInt16>(topic::kJointStatePublishRate, 1, true);
   r.spinner = std::make_unique<ros::AsyncSpinner>(1);
   r.spinner->start();
 
@@ -348,22 +337,22 @@ std::unique_ptr<RosBaxter> RosBaxter::connect(const RosBackendOptions& options) 
   std::ostringstream where;
   where << " within " << options.state_timeout << " s from the master at " << r.master;
   if (!have_joints) {
-    throw std::runtime_error(std::string("no joint states of both arms on ") + kJointStatesTopic +
+    throw std::runtime_error(std::string("no joint states of both arms on ") + topic::kJointStates +
                              where.str() + " (is the robot, or baxter-twin-ros, running?)");
   }
   if (!have_state)
-    throw std::runtime_error(std::string("no robot state on ") + kRobotStateTopic + where.str());
+    throw std::runtime_error(std::string("no robot state on ") + topic::kRobotState + where.str());
 
   // The robot's own description, with this project's frames added.
   const RobotModel project =
       RobotModel::fromUrdfFile(options.fallback_urdf.empty() ? defaultUrdfPath() : options.fallback_urdf);
   std::string xml;
-  if (n.getParam("/robot_description", xml) && !xml.empty()) {
-    const RobotModel robot = RobotModel::fromUrdfString(xml, "/robot_description");
+  if (n.getParam(topic::kRobotDescription, xml) && !xml.empty()) {
+    const RobotModel robot = RobotModel::fromUrdfString(xml, topic::kRobotDescription);
     std::vector<std::string> grafted;
     const std::string full = withProjectFrames(xml, robot, project, grafted);
-    r.model.emplace(RobotModel::fromUrdfString(full, "/robot_description"));
-    r.model_source = "/robot_description";
+    r.model.emplace(RobotModel::fromUrdfString(full, topic::kRobotDescription));
+    r.model_source = topic::kRobotDescription;
     for (const std::string& g : grafted) r.model_source += ", " + g + " from models/";
   } else {
     r.model.emplace(project);
@@ -371,11 +360,7 @@ std::unique_ptr<RosBaxter> RosBaxter::connect(const RosBackendOptions& options) 
   }
   r.pen_chain.emplace(r.model->armChain("base", "right_pen_tip"));
   for (int s = 0; s < 2; ++s) {
-    const ArmChain chain = r.model->armChain("base", s == 0 ? "left_hand_camera" : "right_pen_tip");
-    r.lower[s] = chain.lowerLimits();
-    r.upper[s] = chain.upperLimits();
-    r.velocity_limit[s] = chain.velocityLimits();
-    r.effort_limit[s] = chain.effortLimits();
+    r.limits[s] = ArmLimits::of(r.model->armChain("base", s == 0 ? "left_hand_camera" : "right_pen_tip"));
   }
 
   if (!options.bag_path.empty()) {
@@ -437,7 +422,7 @@ void RosBaxter::enable() {
       throw std::runtime_error(message.str());
     }
     r.enable_pub.publish(on);
-    r.record(kEnableTopic, on);
+    r.record(topic::kEnable, on);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     state = snapshot();
   }
@@ -494,19 +479,7 @@ void RosBaxter::write(ArmSide arm, const ArmCommand& command) {
   Impl& r = *impl_;
   if (r.fault || !command.values.allFinite()) return;
   const int s = arm == ArmSide::kLeft ? 0 : 1;
-  JointVector values;
-  switch (command.mode) {
-    case CommandMode::kPosition:
-    case CommandMode::kRawPosition:
-      values = command.values.cwiseMax(r.lower[s]).cwiseMin(r.upper[s]);
-      break;
-    case CommandMode::kVelocity:
-      values = command.values.cwiseMax(-r.velocity_limit[s]).cwiseMin(r.velocity_limit[s]);
-      break;
-    case CommandMode::kTorque:
-      values = command.values.cwiseMax(-r.effort_limit[s]).cwiseMin(r.effort_limit[s]);
-      break;
-  }
+  const JointVector values = limitedCommand(command, r.limits[s]);
   r.command[s].mode = static_cast<int>(command.mode);
   for (int j = 0; j < kArmJoints; ++j) r.command[s].command[j] = values[j];
   r.mode[s] = command.mode;
@@ -545,7 +518,7 @@ bool RosBaxter::grabLeftHandImage(CameraFrame& frame) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   if (!image) return false;
-  r.record(kImageTopic, *image);
+  r.record(topic::kLeftHandImage, *image);
   cv::Mat bgr = imageToBgr(*image);
   if (bgr.empty()) {
     r.stop("the hand camera's pictures have an encoding this program does not read: " + image->encoding);

@@ -61,7 +61,7 @@ struct MujocoTwin::Arm {
   std::array<int, kArmJoints> link_qpos, link_dof, motor_qpos, motor_dof, actuator;
   JointVector stiffness;    // nominal spring stiffness, what the robot believes
   JointVector motor_limit;  // N·m
-  JointVector lower, upper, velocity_limit, effort_limit;
+  ArmLimits limits;
   CommandMode mode = CommandMode::kPosition;
   JointVector command = JointVector::Zero();
   JointVector reference = JointVector::Zero();  // after the speed ratio
@@ -143,10 +143,7 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
       arm->stiffness[i] = config_.actuators.spring_stiffness[i];
       arm->motor_limit[i] = config_.actuators.motor_torque_limit[i];
     }
-    arm->lower = arm->nominal.lowerLimits();
-    arm->upper = arm->nominal.upperLimits();
-    arm->velocity_limit = arm->nominal.velocityLimits();
-    arm->effort_limit = arm->nominal.effortLimits();
+    arm->limits = ArmLimits::of(arm->nominal);
     arm->speed_ratio = config_.position_speed_ratio;
     return arm;
   };
@@ -187,20 +184,9 @@ void MujocoTwin::write(ArmSide side, const ArmCommand& command) {
   const mjData* d = scene_->data();
   const bool mode_changed = command.mode != arm.mode;
   arm.mode = command.mode;
-  switch (command.mode) {
-    case CommandMode::kPosition:
-    case CommandMode::kRawPosition:
-      arm.command = command.values.cwiseMax(arm.lower).cwiseMin(arm.upper);
-      if (mode_changed) arm.reference = arm.linkPositions(d);
-      break;
-    case CommandMode::kVelocity:
-      arm.command = command.values.cwiseMax(-arm.velocity_limit).cwiseMin(arm.velocity_limit);
-      if (mode_changed) arm.reference = arm.linkPositions(d);
-      break;
-    case CommandMode::kTorque:
-      arm.command = command.values.cwiseMax(-arm.effort_limit).cwiseMin(arm.effort_limit);
-      break;
-  }
+  arm.command = limitedCommand(command, arm.limits);
+  // Position and velocity modes start from where the arm is.
+  if (mode_changed && command.mode != CommandMode::kTorque) arm.reference = arm.linkPositions(d);
   if (mode_changed) arm.integral.setZero();
   arm.last_command_time = d->time;
   arm.commanded = true;
@@ -237,14 +223,15 @@ void MujocoTwin::jointControlStep(Arm& arm) {
   } else {
     JointVector feed_velocity = JointVector::Zero();
     if (arm.mode == CommandMode::kPosition) {
-      const JointVector step_limit = arm.speed_ratio * arm.velocity_limit * dt;
+      const JointVector step_limit = arm.speed_ratio * arm.limits.velocity * dt;
       const JointVector step = (arm.command - arm.reference).cwiseMax(-step_limit).cwiseMin(step_limit);
       arm.reference += step;
       feed_velocity = step / dt;
     } else if (arm.mode == CommandMode::kRawPosition) {
       arm.reference = arm.command;
     } else {  // velocity
-      arm.reference = (arm.reference + arm.command * dt).cwiseMax(arm.lower).cwiseMin(arm.upper);
+      arm.reference =
+          (arm.reference + arm.command * dt).cwiseMax(arm.limits.lower).cwiseMin(arm.limits.upper);
       feed_velocity = arm.command;
     }
     for (int i = 0; i < kArmJoints; ++i) {

@@ -18,6 +18,28 @@ const char* modeName(CommandMode mode) {
   return "unknown";
 }
 
+ArmLimits ArmLimits::of(const ArmChain& chain) {
+  ArmLimits limits;
+  limits.lower = chain.lowerLimits();
+  limits.upper = chain.upperLimits();
+  limits.velocity = chain.velocityLimits();
+  limits.effort = chain.effortLimits();
+  return limits;
+}
+
+JointVector limitedCommand(const ArmCommand& command, const ArmLimits& limits) {
+  switch (command.mode) {
+    case CommandMode::kVelocity:
+      return command.values.cwiseMax(-limits.velocity).cwiseMin(limits.velocity);
+    case CommandMode::kTorque:
+      return command.values.cwiseMax(-limits.effort).cwiseMin(limits.effort);
+    case CommandMode::kPosition:
+    case CommandMode::kRawPosition:
+      break;
+  }
+  return command.values.cwiseMax(limits.lower).cwiseMin(limits.upper);
+}
+
 EndpointState estimateEndpoint(const ArmChain& chain, const ArmJointState& joints,
                                const JointVector& gravity) {
   EndpointState endpoint;

@@ -100,6 +100,18 @@ class RobotBackend {
   virtual std::string faultMessage() const { return {}; }
 };
 
+// The limits Baxter holds one arm's commands to: joint positions (rad),
+// speeds (rad/s) and torques (N·m), from the model's joint limits.
+struct ArmLimits {
+  JointVector lower = JointVector::Zero(), upper = JointVector::Zero();
+  JointVector velocity = JointVector::Zero(), effort = JointVector::Zero();
+  static ArmLimits of(const ArmChain& chain);
+};
+
+// A command's values held to the limits of its mode: positions to the
+// joint range, velocities and torques to their bounds.
+JointVector limitedCommand(const ArmCommand& command, const ArmLimits& limits);
+
 // The end point state as the robot's software estimates it from one arm's
 // joint state and its own gravity model (N·m): the pose and twist of the
 // chain's tip, and the wrench the environment applies on the tip, what the
