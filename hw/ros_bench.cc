@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "ros_conversions.h"
 #include "ros_runtime.h"
 
 namespace baxter {
@@ -83,7 +84,7 @@ RosRoundTrip measureRosRoundTrip(const std::string& program, const std::string& 
     std::vector<double> trips;
     trips.reserve(count);
     ros::Subscriber answers = node.subscribe<baxter_core_msgs::JointCommand>(
-        "/robot/limb/right/joint_command", 100,
+        limbTopic(ArmSide::kRight, "joint_command"), 100,
         [&](const baxter_core_msgs::JointCommand::ConstPtr& m) {
           const auto now = Clock::now();
           if (m->command.empty()) return;
@@ -93,7 +94,7 @@ RosRoundTrip measureRosRoundTrip(const std::string& program, const std::string& 
             trips.push_back(std::chrono::duration<double, std::milli>(now - sent[i]).count());
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-    ros::Publisher states = node.advertise<sensor_msgs::JointState>("/robot/joint_states", 100);
+    ros::Publisher states = node.advertise<sensor_msgs::JointState>(topic::kJointStates, 100);
     ros::AsyncSpinner spinner(1);
     spinner.start();
     const auto deadline = Clock::now() + std::chrono::seconds(10);
@@ -103,7 +104,7 @@ RosRoundTrip measureRosRoundTrip(const std::string& program, const std::string& 
     if (states.getNumSubscribers() == 0) throw std::runtime_error("the echo node did not come up");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     sensor_msgs::JointState state;
-    state.name = {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"};
+    state.name.assign(armJointNames(ArmSide::kRight).begin(), armJointNames(ArmSide::kRight).end());
     state.position.assign(7, 0.0);
     state.velocity.assign(7, 0.0);
     state.effort.assign(7, 0.0);
@@ -147,13 +148,13 @@ int runRosEcho() {
   startRos("baxter_bench_echo", "", 5.0);
   ros::NodeHandle node;
   ros::Publisher commands =
-      node.advertise<baxter_core_msgs::JointCommand>("/robot/limb/right/joint_command", 100);
+      node.advertise<baxter_core_msgs::JointCommand>(limbTopic(ArmSide::kRight, "joint_command"), 100);
   baxter_core_msgs::JointCommand command;
   command.mode = baxter_core_msgs::JointCommand::VELOCITY_MODE;
-  command.names = {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"};
+  command.names.assign(armJointNames(ArmSide::kRight).begin(), armJointNames(ArmSide::kRight).end());
   command.command.assign(7, 0.0);
   ros::Subscriber states = node.subscribe<sensor_msgs::JointState>(
-      "/robot/joint_states", 100,
+      topic::kJointStates, 100,
       [&](const sensor_msgs::JointState::ConstPtr& m) {
         if (m->position.empty()) return;
         command.command[0] = m->position[0];

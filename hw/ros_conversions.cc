@@ -5,6 +5,10 @@
 
 namespace baxter {
 
+std::string limbTopic(ArmSide side, const std::string& leaf) {
+  return std::string("/robot/limb/") + sideName(side) + "/" + leaf;
+}
+
 const std::array<std::string, kArmJoints>& armJointNames(ArmSide side) {
   static const std::array<std::string, kArmJoints> left{"left_s0", "left_s1", "left_e0", "left_e1",
                                                         "left_w0", "left_w1", "left_w2"};

@@ -18,6 +18,23 @@
 
 namespace baxter {
 
+// Baxter's topics (SDK 1.2.0), one name each for the backend, the served
+// twin and the bench.
+namespace topic {
+inline constexpr const char* kJointStates = "/robot/joint_states";
+inline constexpr const char* kRobotState = "/robot/state";
+inline constexpr const char* kEnable = "/robot/set_super_enable";
+inline constexpr const char* kReset = "/robot/set_super_reset";
+inline constexpr const char* kStop = "/robot/set_super_stop";
+inline constexpr const char* kJointStatePublishRate = "/robot/joint_state_publish_rate";
+inline constexpr const char* kLeftHandImage = "/cameras/left_hand_camera/image";
+inline constexpr const char* kLeftHandCameraInfo = "/cameras/left_hand_camera/camera_info";
+inline constexpr const char* kRobotDescription = "/robot_description";
+}  // namespace topic
+
+// /robot/limb/<side>/<leaf>: joint_command, endpoint_state, ...
+std::string limbTopic(ArmSide side, const std::string& leaf);
+
 // An arm's seven joint names as Baxter spells them: right_s0 ... right_w2.
 const std::array<std::string, kArmJoints>& armJointNames(ArmSide side);
 

@@ -60,32 +60,31 @@ class Server {
     master_ = startRos("baxter_twin", options.master_uri, 4.0, false);
     node_ = std::make_unique<ros::NodeHandle>();
     ros::NodeHandle& n = *node_;
-    n.setParam("/robot_description", readTextFile(defaultUrdfPath(), "the robot's URDF"));
+    n.setParam(topic::kRobotDescription, readTextFile(defaultUrdfPath(), "the robot's URDF"));
 
     const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-    joint_pub_ = n.advertise<sensor_msgs::JointState>("/robot/joint_states", 10);
-    state_pub_ = n.advertise<AssemblyState>("/robot/state", 1, true);
-    image_pub_ = n.advertise<sensor_msgs::Image>("/cameras/left_hand_camera/image", 2);
-    info_pub_ = n.advertise<sensor_msgs::CameraInfo>("/cameras/left_hand_camera/camera_info", 2);
-    subs_.push_back(n.subscribe("/robot/set_super_enable", 10, &Server::onEnable, this));
-    subs_.push_back(n.subscribe("/robot/set_super_reset", 10, &Server::onReset, this));
-    subs_.push_back(n.subscribe("/robot/set_super_stop", 10, &Server::onStop, this));
-    subs_.push_back(n.subscribe("/robot/joint_state_publish_rate", 10, &Server::onPublishRate, this));
+    joint_pub_ = n.advertise<sensor_msgs::JointState>(topic::kJointStates, 10);
+    state_pub_ = n.advertise<AssemblyState>(topic::kRobotState, 1, true);
+    image_pub_ = n.advertise<sensor_msgs::Image>(topic::kLeftHandImage, 2);
+    info_pub_ = n.advertise<sensor_msgs::CameraInfo>(topic::kLeftHandCameraInfo, 2);
+    subs_.push_back(n.subscribe(topic::kEnable, 10, &Server::onEnable, this));
+    subs_.push_back(n.subscribe(topic::kReset, 10, &Server::onReset, this));
+    subs_.push_back(n.subscribe(topic::kStop, 10, &Server::onStop, this));
+    subs_.push_back(n.subscribe(topic::kJointStatePublishRate, 10, &Server::onPublishRate, this));
     const RobotModel& robot = twin_->scene().robot();
     for (int s = 0; s < 2; ++s) {
       const ArmSide side = s == 0 ? ArmSide::kLeft : ArmSide::kRight;
-      const std::string limb = std::string("/robot/limb/") + sideName(side) + "/";
-      endpoint_pub_[s] = n.advertise<baxter_core_msgs::EndpointState>(limb + "endpoint_state", 10);
+      endpoint_pub_[s] = n.advertise<baxter_core_msgs::EndpointState>(limbTopic(side, "endpoint_state"), 10);
       gravity_pub_[s] =
-          n.advertise<baxter_core_msgs::SEAJointState>(limb + "gravity_compensation_torques", 10);
+          n.advertise<baxter_core_msgs::SEAJointState>(limbTopic(side, "gravity_compensation_torques"), 10);
       subs_.push_back(n.subscribe<baxter_core_msgs::JointCommand>(
-          limb + "joint_command", 20,
+          limbTopic(side, "joint_command"), 20,
           [this, side](const baxter_core_msgs::JointCommand::ConstPtr& m) { onCommand(side, *m); }, {},
           fast));
       subs_.push_back(n.subscribe<std_msgs::Float64>(
-          limb + "joint_command_timeout", 10,
+          limbTopic(side, "joint_command_timeout"), 10,
           [this](const std_msgs::Float64::ConstPtr& m) { twin_->setCommandTimeout(m->data); }));
-      subs_.push_back(n.subscribe<std_msgs::Float64>(limb + "set_speed_ratio", 10,
+      subs_.push_back(n.subscribe<std_msgs::Float64>(limbTopic(side, "set_speed_ratio"), 10,
                                                      [this, side](const std_msgs::Float64::ConstPtr& m) {
                                                        twin_->setPositionSpeedRatio(side, m->data);
                                                      }));
@@ -181,15 +180,14 @@ class Server {
     if (!state_.enabled) return;  // a disabled robot ignores commands
     if (m.mode < 1 || m.mode > 4 || m.command.size() != m.names.size()) return;
     const std::array<std::string, kArmJoints>& names = armJointNames(side);
-    RobotState now;
-    twin_->read(now);
-    const ArmJointState& arm = now.arm(side);
     ArmCommand command;
     command.mode = static_cast<CommandMode>(m.mode);
     // Joints left out of a position command keep their place; of a velocity
-    // or torque command, get zero.
+    // or torque command, get zero. (Where the arm is comes from the scene: a
+    // full read would compute the end point and draw sensor noise for every
+    // command.)
     command.values = command.mode == CommandMode::kPosition || command.mode == CommandMode::kRawPosition
-                         ? arm.position
+                         ? twin_->scene().armPositions(sideName(side))
                          : JointVector::Zero();
     for (size_t i = 0; i < m.names.size(); ++i) {
       for (int j = 0; j < kArmJoints; ++j) {
