@@ -1,22 +1,20 @@
 #include "draw_play.h"
 
-#include <visp3/core/vpConfig.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <opencv2/core/version.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "controller_factory.h"
+#include "draw_run.h"
 #include "drawing_report.h"
 #include "game_session.h"
 #include "joint_poses.h"
 #include "model_files.h"
-#include "mujoco_model.h"
 #include "mujoco_twin.h"
 #include "simulated_person.h"
 #include "text_file.h"
@@ -49,13 +47,7 @@ PlayBackend openBackend(const std::string& name, const TwinConfig& config) {
     RosBackendOptions ros_options;
     ros_options.control_period = config.control_period;
     std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros_options);
-    std::cerr << "baxter-draw: " << robot->description()
-              << " will move both arms to their drawing pose and draw "
-              << "the board and its marks with the right arm. Is the space around the robot clear? Type yes: "
-              << std::flush;
-    std::string answer;
-    std::getline(std::cin, answer);
-    if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
+    confirmMotion(*robot, "draw the board and its marks with the right arm");
     robot->enable();
     backend.model = &robot->model();
     backend.robot = std::move(robot);
@@ -216,11 +208,7 @@ PlayOutcome playGame(const PlayOptions& options) {
     });
 
     PlayOutcome outcome;
-    std::map<std::string, std::string> versions = {
-        {"mujoco", mujocoVersion()},
-        {"opencv", CV_VERSION},
-        {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
-                     std::to_string(VISP_VERSION_PATCH)}};
+    const std::map<std::string, std::string> versions = libraryVersions();
     auto drawingJson = [&](const GameDrawing& d) {
       RunContext context;
       context.have_truth = d.have_truth;

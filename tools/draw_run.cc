@@ -134,15 +134,6 @@ SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
   return config;
 }
 
-std::map<std::string, std::string> libraryVersions() {
-  std::map<std::string, std::string> versions{
-      {"opencv", CV_VERSION},
-      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
-                   std::to_string(VISP_VERSION_PATCH)}};
-  versions["mujoco"] = mujocoVersion();
-  return versions;
-}
-
 Scenario loadRunScenario(const RunOptions& options) {
   Scenario scenario = loadScenario(options.scenario_path);
   if (options.seed) {
@@ -153,21 +144,6 @@ Scenario loadRunScenario(const RunOptions& options) {
 }
 
 #ifdef BAXTER_HAVE_ROS
-// Asks the person at the robot; refuses without a terminal.
-void confirmMotion(const RunOptions& options, const Scenario& scenario, const RosBaxter& robot) {
-  if (options.yes || options.dry_run) return;
-  if (!isatty(fileno(stdin))) {
-    throw std::runtime_error(
-        "the robot would move, and nobody confirmed it: pass --yes, or run on a terminal to be asked");
-  }
-  std::cerr << "baxter-draw: " << robot.description()
-            << " will move both arms to their drawing pose and draw '" << scenario.name
-            << "' with the right arm. Is the space around the robot clear? Type yes: " << std::flush;
-  std::string answer;
-  std::getline(std::cin, answer);
-  if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
-}
-
 RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
                     std::map<std::string, double>& phases, Clock::time_point wall_start, const fs::path& bag,
                     std::unique_ptr<RosBaxter>& robot);
@@ -203,7 +179,8 @@ RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokeP
     std::cerr << "baxter-draw: connected to " << robot->description() << "; model from "
               << robot->modelSource() << "\n";
   }
-  confirmMotion(options, scenario, *robot);
+  if (!options.yes && !options.dry_run)
+    confirmMotion(*robot, "draw '" + scenario.name + "' with the right arm");
   if (!options.dry_run) robot->enable();
   const RobotModel& model = robot->model();
   std::unique_ptr<DrawingController> controller =
@@ -243,6 +220,27 @@ RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokeP
 #endif
 
 }  // namespace
+
+void confirmMotion(const RobotBackend& robot, const std::string& plan) {
+  if (!isatty(fileno(stdin))) {
+    throw std::runtime_error(
+        "the robot would move, and nobody confirmed it: pass --yes, or run on a terminal to be asked");
+  }
+  std::cerr << "baxter-draw: " << robot.description() << " will move both arms to their drawing pose and "
+            << plan << ". Is the space around the robot clear? Type yes: " << std::flush;
+  std::string answer;
+  std::getline(std::cin, answer);
+  if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
+}
+
+std::map<std::string, std::string> libraryVersions() {
+  std::map<std::string, std::string> versions{
+      {"opencv", CV_VERSION},
+      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
+                   std::to_string(VISP_VERSION_PATCH)}};
+  versions["mujoco"] = mujocoVersion();
+  return versions;
+}
 
 RunOutcome runScenario(const RunOptions& options) {
   const auto wall_start = Clock::now();

@@ -2,6 +2,7 @@
 // on the robot), with its pictures, metrics, plots and report.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -17,6 +18,15 @@ namespace baxter {
 StrokePlanConfig strokePlanConfig(const Scenario& scenario);
 // The planner's input text for a scenario (a shape spec or a file path).
 std::string strokeInput(const Scenario& scenario);
+
+// Asks the person at the robot whether it may move to do what plan says
+// ("draw the smiley with the right arm"); throws when the answer is not yes
+// or when there is no terminal to ask on.
+void confirmMotion(const RobotBackend& robot, const std::string& plan);
+
+// The versions of the libraries that made a result (MuJoCo, OpenCV, ViSP),
+// for its metrics.
+std::map<std::string, std::string> libraryVersions();
 
 struct RunOptions {
   std::string scenario_path;
