@@ -24,7 +24,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "model_files.h"
+#include "model/model_files.h"
 #include "ros_conversions.h"
 #include "ros_recording.h"
 #include "ros_runtime.h"

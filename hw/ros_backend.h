@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "drawing_session.h"
-#include "pen_trajectory.h"
-#include "robot_backend.h"
-#include "robot_model.h"
+#include "backend/robot_backend.h"
+#include "model/robot_model.h"
+#include "planning/pen_trajectory.h"
+#include "session/drawing_session.h"
 
 namespace baxter {
 

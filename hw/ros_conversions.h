@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "pinhole_camera.h"
-#include "robot_backend.h"
+#include "backend/robot_backend.h"
+#include "model/pinhole_camera.h"
 
 namespace baxter {
 

@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "drawing_session.h"
-#include "pen_trajectory.h"
+#include "planning/pen_trajectory.h"
+#include "session/drawing_session.h"
 
 namespace rosbag {
 class Bag;

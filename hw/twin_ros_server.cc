@@ -19,12 +19,12 @@
 #include <map>
 #include <thread>
 
-#include "model_files.h"
+#include "io/text_file.h"
+#include "model/model_files.h"
 #include "mujoco_twin.h"
 #include "ros_conversions.h"
 #include "ros_runtime.h"
-#include "scenario.h"
-#include "text_file.h"
+#include "scenario/scenario.h"
 
 namespace baxter {
 
@@ -60,7 +60,7 @@ class Server {
     master_ = startRos("baxter_twin", options.master_uri, 4.0, false);
     node_ = std::make_unique<ros::NodeHandle>();
     ros::NodeHandle& n = *node_;
-    n.setParam(topic::kRobotDescription, readTextFile(defaultUrdfPath(), "the robot's URDF"));
+    n.setParam(topic::kRobotDescription, readTextFile(defaultUrdfPath(), "robot description"));
 
     const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
     joint_pub_ = n.advertise<sensor_msgs::JointState>(topic::kJointStates, 10);

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "robot_model.h"
-#include "text_file.h"
+#include "io/text_file.h"
+#include "model/robot_model.h"
 
 namespace baxter {
 

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "joint_poses.h"
-#include "scene_config.h"
+#include "model/joint_poses.h"
+#include "model/scene_config.h"
 
 namespace baxter {
 

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "model_files.h"
+#include "model/model_files.h"
 
 namespace baxter {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "robot_backend.h"
-#include "simulation_truth.h"
-#include "twin_config.h"
+#include "backend/robot_backend.h"
+#include "backend/simulation_truth.h"
+#include "backend/twin_config.h"
 #include "twin_scene.h"
 
 namespace baxter {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
-#include "pinhole_camera.h"
+#include "model/pinhole_camera.h"
 
 namespace baxter {
 

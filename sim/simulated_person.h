@@ -12,10 +12,10 @@
 #include <random>
 #include <vector>
 
-#include "game_session.h"
+#include "game/game_session.h"
+#include "game/tictactoe.h"
 #include "mujoco_twin.h"
-#include "shapes.h"
-#include "tictactoe.h"
+#include "planning/shapes.h"
 
 namespace baxter {
 

@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "model_files.h"
+#include "model/model_files.h"
 #include "offscreen_renderer.h"
 
 namespace baxter {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "joint_poses.h"
 #include "mjcf_writer.h"
+#include "model/joint_poses.h"
+#include "model/robot_model.h"
 #include "mujoco_model.h"
-#include "robot_model.h"
 
 namespace baxter {
 

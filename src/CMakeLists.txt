@@ -1,8 +1,9 @@
-# The core library: kinematics, dynamics, scene description, the backend
-# contract and (as they come) vision, strokes, control and the drawing
-# session. It links none of MuJoCo, OSMesa or ROS; tests/src_isolation
-# checks the includes. Every .cc file here belongs to it.
-file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# The core library, one subfolder per part (model, backend, vision,
+# planning, control, session, evaluation, game, scenario, report, io;
+# README's architecture table). It links none of MuJoCo, OSMesa or ROS;
+# tests/src_isolation checks the includes. Every .cc file below here
+# belongs to it; includes name the subfolder ("control/ik.h").
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(BAXTER_SOURCE_EXCLUDE)
   list(FILTER core_sources EXCLUDE REGEX "${BAXTER_SOURCE_EXCLUDE}")
 endif()

@@ -5,9 +5,9 @@
 #include <functional>
 #include <memory>
 
-#include "model_files.h"
+#include "model/model_files.h"
+#include "model/robot_model.h"
 #include "mujoco_twin.h"
-#include "robot_model.h"
 
 namespace baxter {
 namespace {

@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "controller_factory.h"
+#include "control/controller_factory.h"
 #include "mujoco_twin.h"
-#include "pose_solver.h"
 #include "twin_motion.h"
+#include "vision/pose_solver.h"
 
 namespace baxter::test {
 

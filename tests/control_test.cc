@@ -10,12 +10,12 @@
 #include <iostream>
 #include <new>
 
+#include "control/guarded_controller.h"
+#include "control/velocity_force_controller.h"
 #include "control_support.h"
-#include "guarded_controller.h"
-#include "joint_poses.h"
-#include "model_files.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
 #include "mujoco_twin.h"
-#include "velocity_force_controller.h"
 
 // Counts every heap allocation of this test binary, so that the tests can
 // check that a control tick makes none.

@@ -7,9 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "drawing_evaluation.h"
+#include "evaluation/drawing_evaluation.h"
 #include "mujoco_twin.h"
-#include "sheet_estimation.h"
+#include "vision/sheet_estimation.h"
 
 namespace baxter {
 namespace {

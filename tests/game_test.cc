@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controller_factory.h"
-#include "game_session.h"
+#include "control/controller_factory.h"
+#include "game/game_session.h"
 #include "mujoco_twin.h"
 #include "simulated_person.h"
 

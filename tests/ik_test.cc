@@ -6,12 +6,12 @@
 
 #include <iostream>
 
-#include "inverse_kinematics.h"
-#include "joint_poses.h"
-#include "model_files.h"
-#include "pose_solver.h"
-#include "robot_model.h"
-#include "scene_config.h"
+#include "control/inverse_kinematics.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
+#include "model/robot_model.h"
+#include "model/scene_config.h"
+#include "vision/pose_solver.h"
 
 namespace baxter {
 namespace {

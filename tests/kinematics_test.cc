@@ -5,9 +5,9 @@
 #include <Eigen/Dense>
 #include <fstream>
 
-#include "joint_poses.h"
-#include "model_files.h"
-#include "robot_model.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
+#include "model/robot_model.h"
 #include "test_support.h"
 
 namespace baxter {

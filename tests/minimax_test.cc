@@ -6,7 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "tictactoe.h"
+#include "game/tictactoe.h"
 
 namespace baxter {
 namespace {

@@ -8,10 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "move_detection.h"
+#include "game/move_detection.h"
 #include "mujoco_twin.h"
-#include "sheet_estimation.h"
 #include "simulated_person.h"
+#include "vision/sheet_estimation.h"
 
 namespace baxter {
 namespace {

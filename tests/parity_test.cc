@@ -5,7 +5,7 @@
 #include <iostream>
 #include <vector>
 
-#include "model_files.h"
+#include "model/model_files.h"
 #include "test_support.h"
 #include "twin_scene.h"
 

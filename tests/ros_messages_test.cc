@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <ros/message_traits.h>
 
-#include "model_files.h"
+#include "io/text_file.h"
+#include "model/model_files.h"
 #include "ros_backend.h"
 #include "ros_conversions.h"
-#include "text_file.h"
 
 namespace baxter {
 namespace {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model_files.h"
-#include "scenario.h"
+#include "model/model_files.h"
+#include "scenario/scenario.h"
 
 namespace baxter {
 namespace {

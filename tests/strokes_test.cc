@@ -11,11 +11,11 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "shapes.h"
-#include "stroke_extraction.h"
-#include "stroke_files.h"
-#include "stroke_order.h"
-#include "text_file.h"
+#include "io/text_file.h"
+#include "planning/shapes.h"
+#include "planning/stroke_extraction.h"
+#include "planning/stroke_files.h"
+#include "planning/stroke_order.h"
 
 namespace baxter {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <filesystem>
 
-#include "stroke_files.h"
-#include "stroke_plan.h"
-#include "svg_strokes.h"
-#include "text_file.h"
+#include "io/text_file.h"
+#include "planning/stroke_files.h"
+#include "planning/stroke_plan.h"
+#include "planning/svg_strokes.h"
 
 namespace baxter {
 namespace {
@@ -221,7 +221,7 @@ TEST(SvgStrokes, BadDocumentsSayWhatIsWrong) {
             0u);
   EXPECT_EQ(errorOf([] {
               loadSvgStrokes("/nonexistent/drawing.svg", 1e-5);
-            }).rfind("/nonexistent/drawing.svg: cannot read the SVG drawing", 0),
+            }).rfind("/nonexistent/drawing.svg: no such SVG drawing file", 0),
             0u);
 }
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "arm_chain.h"
+#include "model/arm_chain.h"
 
 namespace baxter::test {
 

@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include "shapes.h"
-#include "stroke_timing.h"
+#include "planning/shapes.h"
+#include "planning/stroke_timing.h"
 
 namespace baxter {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <functional>
 
-#include "joint_move.h"
+#include "control/joint_move.h"
 #include "mujoco_twin.h"
-#include "pose_solver.h"
+#include "vision/pose_solver.h"
 
 namespace baxter::test {
 

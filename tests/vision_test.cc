@@ -8,8 +8,8 @@
 #include <random>
 
 #include "mujoco_twin.h"
-#include "sheet_estimation.h"
-#include "sheet_pose.h"
+#include "vision/sheet_estimation.h"
+#include "vision/sheet_pose.h"
 
 namespace baxter {
 namespace {
@@ -190,8 +190,8 @@ TEST(VisionPose, ResidualIsSmallForExactIntrinsicsAndLargeForWrongOnes) {
 }  // namespace
 }  // namespace baxter
 
-#include "controller_factory.h"
-#include "haptic_sheet.h"
+#include "control/controller_factory.h"
+#include "vision/haptic_sheet.h"
 
 namespace baxter {
 namespace {

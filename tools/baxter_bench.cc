@@ -11,14 +11,14 @@
 
 #include <unistd.h>
 #include <filesystem>
-#include "dot_tracker.h"
 #include "draw_run.h"
-#include "model_files.h"
+#include "model/model_files.h"
 #include "mujoco_twin.h"
-#include "pose_solver.h"
-#include "sheet_pose.h"
-#include "stroke_extraction.h"
+#include "planning/stroke_extraction.h"
 #include "twin_scene.h"
+#include "vision/dot_tracker.h"
+#include "vision/pose_solver.h"
+#include "vision/sheet_pose.h"
 #ifdef BAXTER_HAVE_ROS
 #include "ros_bench.h"
 #endif

@@ -14,10 +14,10 @@
 #include "draw_play.h"
 #include "draw_run.h"
 
-#include "shapes.h"
-#include "stroke_files.h"
-#include "stroke_plan.h"
-#include "text_file.h"
+#include "io/text_file.h"
+#include "planning/shapes.h"
+#include "planning/stroke_files.h"
+#include "planning/stroke_plan.h"
 #include "twin_scene.h"
 
 namespace {

@@ -3,10 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "joint_poses.h"
+#include "io/text_file.h"
 #include "mjcf_writer.h"
-#include "model_files.h"
-#include "text_file.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Write the MuJoCo model (MJCF) generated from the project's URDF"};

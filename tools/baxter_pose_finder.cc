@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "joint_poses.h"
-#include "model_files.h"
-#include "pose_solver.h"
-#include "robot_model.h"
-#include "scene_config.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
+#include "model/robot_model.h"
+#include "model/scene_config.h"
+#include "vision/pose_solver.h"
 
 namespace {
 

@@ -9,15 +9,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controller_factory.h"
+#include "control/controller_factory.h"
 #include "draw_run.h"
-#include "drawing_report.h"
-#include "game_session.h"
-#include "joint_poses.h"
-#include "model_files.h"
+#include "game/game_session.h"
+#include "io/text_file.h"
+#include "model/joint_poses.h"
+#include "model/model_files.h"
 #include "mujoco_twin.h"
+#include "report/drawing_report.h"
 #include "simulated_person.h"
-#include "text_file.h"
 #ifdef BAXTER_HAVE_ROS
 #include <unistd.h>
 

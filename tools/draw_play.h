@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "robot_backend.h"
-#include "robot_model.h"
-#include "twin_config.h"
+#include "backend/robot_backend.h"
+#include "backend/twin_config.h"
+#include "model/robot_model.h"
 
 namespace baxter {
 

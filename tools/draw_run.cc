@@ -14,16 +14,16 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controller_factory.h"
-#include "drawing_report.h"
-#include "model_files.h"
+#include "control/controller_factory.h"
+#include "model/model_files.h"
 #include "mujoco_twin.h"
+#include "report/drawing_report.h"
 #ifdef BAXTER_HAVE_ROS
 #include "ros_backend.h"
 #include "ros_recording.h"
 #endif
-#include "stroke_files.h"
-#include "text_file.h"
+#include "io/text_file.h"
+#include "planning/stroke_files.h"
 
 namespace baxter {
 

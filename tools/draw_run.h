@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "drawing_session.h"
-#include "scenario.h"
-#include "stroke_plan.h"
+#include "planning/stroke_plan.h"
+#include "scenario/scenario.h"
+#include "session/drawing_session.h"
 
 namespace baxter {
 

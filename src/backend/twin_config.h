@@ -1,0 +1,92 @@
+// Everything that makes up one simulated Baxter: the scene, the actuators,
+// Baxter's own joint controllers, the ink, the camera and the seeded
+// perturbations. Plain data with documented defaults, so that scenarios can
+// fill it without knowing about MuJoCo.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "model/scene_config.h"
+
+namespace baxter {
+
+using JointArray = std::array<double, 7>;
+
+// Baxter's own joint controllers as the twin plays them, at 1 kHz on the
+// motor side of each series elastic actuator. Baxter's real gains are not
+// published; these are chosen so that the link settles within 0.5° and the
+// arm still gives under load by its springs. Order s0 s1 e0 e1 w0 w1 w2.
+struct JointControllerGains {
+  // Motor position loop (collocated, stiff): N·m/rad and N·m·s/rad.
+  JointArray motor_stiffness{5000, 5000, 4000, 4000, 800, 800, 800};
+  JointArray motor_damping{44, 44, 35, 35, 6.4, 6.4, 6.4};
+  // Active damping of the link's swing on its spring, N·m·s/rad: the motor
+  // target moves against the link velocity.
+  JointArray link_damping{40, 50, 20, 25, 2.5, 2.5, 0.8};
+  // Integral action on the link error, 1/s, and its bound on the motor
+  // target offset, rad: it removes what the gravity model gets wrong.
+  double link_integral_gain = 2.0;
+  double link_integral_limit = 0.005;
+  // rad: the integral runs only while the link is this close to the reference.
+  double link_integral_band = 0.005;
+  // Torque mode: damping of the spring's deflection rate, N·m·s/rad.
+  JointArray torque_mode_spring_damping{15, 15, 12, 12, 2, 2, 2};
+};
+
+// Ink from the felt tip into the paper texture.
+struct InkConfig {
+  double force_threshold = 0.5;        // N, least normal force that leaves ink
+  double width_at_threshold = 0.001;   // m, stroke width at the threshold
+  double width_at_full_force = 0.003;  // m
+  double full_force = 8.0;             // N, force at which the width stops growing
+};
+
+// Picture effects of the simulated camera, seeded.
+struct CameraEffects {
+  double noise_sigma = 0.0;  // grey levels (0-255) of Gaussian noise per pixel
+  double blur_sigma = 0.0;   // px, Gaussian blur
+  double exposure = 1.0;     // gain on the pixel values
+};
+
+// Ways the twin differs from what the robot's software believes.
+struct Perturbations {
+  // Camera mounting error: the real camera sits at this pose in the nominal
+  // camera frame (mm and degrees as one would state it: x y z, roll pitch yaw).
+  Eigen::Vector3d camera_offset_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d camera_rotation_deg = Eigen::Vector3d::Zero();
+  // The camera's true intrinsics differ from the reported ones by these
+  // (focal lengths scaled, principal point shifted in px).
+  double focal_length_scale = 1.0;
+  double principal_point_shift_x = 0.0;
+  double principal_point_shift_y = 0.0;
+  // True spring stiffness relative to the nominal one.
+  double spring_stiffness_scale = 1.0;
+  // Pen tip on paper sliding friction coefficient.
+  double pen_friction = 0.3;
+  // Sensor noise: measured effort (N·m) and joint position (rad), 1 sigma.
+  double effort_noise_sigma = 0.05;
+  double position_noise_sigma = 0.0;
+  // Relative error of the robot's own mass model (its gravity compensation),
+  // each link's mass scaled by 1 + e, e uniform in [-error, +error].
+  double gravity_model_mass_error = 0.04;
+};
+
+struct TwinConfig {
+  SceneConfig scene;
+  SeriesElasticConfig actuators;
+  JointControllerGains gains;
+  InkConfig ink;
+  CameraEffects camera_effects;
+  Perturbations perturbations;
+  double physics_timestep = 0.001;             // s, also Baxter's joint-control period
+  double control_period = 0.002;               // s, the user's control tick (500 Hz)
+  double command_timeout = 0.2;                // s, Baxter's joint_command_timeout
+  double position_speed_ratio = 0.3;           // Baxter's default set_speed_ratio
+  std::string initial_pose = "drawing_ready";  // from models/poses.yaml
+  std::uint64_t seed = 1;
+};
+
+}  // namespace baxter

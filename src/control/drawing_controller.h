@@ -1,0 +1,61 @@
+// The interface every drawing controller implements: each control tick it
+// turns the robot's state and the pen target into a command for the drawing
+// (right) arm in one of Baxter's modes. It never throws: trouble is a status.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "backend/robot_backend.h"
+#include "model/arm_chain.h"
+#include "planning/pen_trajectory.h"
+
+namespace baxter {
+
+// What a tick ended in. Anything but kOk asks the session for a safe stop
+// (pen up, hold position).
+enum class ControlStatus {
+  kOk,
+  kPenForceLimit,   // the pen pressed harder than the limit
+  kNonFiniteValue,  // a NaN or infinity in the state or the computation
+  kJointLimit,      // the arm would leave its joint limits (minus the margin)
+  kUnreachable,     // the IK cannot follow the target
+};
+
+const char* statusName(ControlStatus status);
+
+// Everything a controller gets each tick.
+struct ControlInput {
+  RobotState state;                                       // from the backend
+  PenTarget target;                                       // the reference pen tip, robot base frame
+  Eigen::Isometry3d rMo = Eigen::Isometry3d::Identity();  // the believed sheet pose
+  double period = 0.002;                                  // s
+};
+
+// What a controller gives back each tick, with what it computed on the way
+// (for the logs and plots of a drawing).
+struct ControlOutput {
+  ArmCommand command;  // for the right arm
+  ControlStatus status = ControlStatus::kOk;
+  JointVector desired_position = JointVector::Zero();        // q_des from the IK, rad
+  JointVector commanded_torque = JointVector::Zero();        // N·m (torque modes; else zero)
+  Eigen::Vector3d force_in_sheet = Eigen::Vector3d::Zero();  // N, the end-point force in the sheet frame
+  double normal_force = 0.0;   // N, pressing force along the sheet normal (positive into the paper)
+  double height_offset = 0.0;  // m, the force-adaptive shift of the reference along the normal
+};
+
+// One drawing controller.
+class DrawingController {
+ public:
+  virtual ~DrawingController() = default;
+  // Called once before the first tick, with the state at that moment.
+  virtual void reset(const RobotState& state) = 0;
+  // One control tick; never throws, never allocates.
+  virtual void update(const ControlInput& input, ControlOutput& output) noexcept = 0;
+  // The controller's name as scenarios write it ("position", "velocity",
+  // "torque", "impedance").
+  virtual std::string name() const = 0;
+};
+
+}  // namespace baxter

@@ -1,0 +1,55 @@
+#include "control/joint_torque_controller.h"
+
+#include <cmath>
+
+namespace baxter {
+
+JointTorqueController::JointTorqueController(const ArmChain& pen_chain, const ControllerConfig& config)
+    : GuardedController(pen_chain, config), ik_(pen_chain, config.ik) {
+  const JointTorqueConfig& c = config.joint_torque;
+  for (int i = 0; i < kArmJoints; ++i) {
+    stiffness_[i] = c.stiffness[i];
+    damping_[i] = c.damping[i];
+  }
+  setTorqueLimit(JointVector::Constant(c.torque_limit));
+}
+
+void JointTorqueController::resetLaw(const RobotState& state) {
+  ik_.reset(state.right.position);
+  previous_position_ = state.right.position;
+  velocity_.setZero();
+}
+
+ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const PenForceEstimate& force,
+                                                ControlOutput& output) noexcept {
+  const JointTorqueConfig& c = config().joint_torque;
+  const JointVector& q = input.state.right.position;
+  if (!ik_.step(input.target, input.period)) return ControlStatus::kNonFiniteValue;
+  const JointVector& q_desired = ik_.state().position;
+  const double tau = c.velocity_filter_time_constant;
+  // Differences between measurements, not ticks (over ROS a tick may read
+  // the same joint state again).
+  const double dt = force.measurementStep();
+  if (dt > 0) {
+    const double share = tau > 0 ? 1.0 - std::exp(-dt / tau) : 1.0;
+    velocity_ += share * ((q - previous_position_) / dt - velocity_);
+    previous_position_ = q;
+  }
+  const JointVector& dq = velocity_;
+
+  JointVector torque = stiffness_.cwiseProduct(q_desired - q) - damping_.cwiseProduct(dq);
+  if (input.target.drawing) {
+    Eigen::Matrix<double, 6, 1> push = Eigen::Matrix<double, 6, 1>::Zero();
+    push.head<3>() = c.pen_push_force * input.rMo.linear().col(2);
+    torque += chain().jacobian(q).transpose() * push;
+  }
+  if (!c.robot_compensates_gravity) torque += chain().gravityTorques(q);
+
+  output.desired_position = q_desired;
+  output.height_offset = 0.0;
+  output.command.mode = CommandMode::kTorque;
+  output.command.values = torque;
+  return ik_.state().unreachable ? ControlStatus::kUnreachable : ControlStatus::kOk;
+}
+
+}  // namespace baxter

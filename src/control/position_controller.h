@@ -1,0 +1,34 @@
+// The position-mode baseline: the IK's joint positions sent in Baxter's
+// position mode. The session sets the speed ratio of
+// PositionControllerConfig through RobotBackend::setPositionSpeedRatio
+// before the first tick. Position mode rather than raw position mode: on
+// the robot it keeps Baxter's collision avoidance, and its rate limit feeds
+// the joint controllers a velocity, where raw position steps every 2 ms and
+// the compliant arm lags behind them.
+#pragma once
+
+#include "control/guarded_controller.h"
+#include "control/inverse_kinematics.h"
+
+namespace baxter {
+
+// IK positions in position mode; the pen height is the plan's.
+class PositionController : public GuardedController {
+ public:
+  // The controller over the chain from the robot base to the pen tip.
+  PositionController(const ArmChain& pen_chain, const ControllerConfig& config);
+  // "position", as scenarios write it.
+  std::string name() const override { return "position"; }
+  // The IK that gives the desired joint positions.
+  const InverseKinematics& inverseKinematics() const { return ik_; }
+
+ protected:
+  void resetLaw(const RobotState& state) override;
+  ControlStatus computeLaw(const ControlInput& input, const PenForceEstimate& force,
+                           ControlOutput& output) noexcept override;
+
+ private:
+  InverseKinematics ik_;
+};
+
+}  // namespace baxter

@@ -1,0 +1,149 @@
+#include "evaluation/drawing_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+namespace baxter {
+
+cv::Size FrontView::size() const {
+  return {static_cast<int>(std::lround(zone_width * 1000 * px_per_mm)) + 1,
+          static_cast<int>(std::lround(zone_height * 1000 * px_per_mm)) + 1};
+}
+
+cv::Point2d FrontView::pixel(const Eigen::Vector2d& p) const {
+  return {(p.x() + zone_width / 2) * 1000 * px_per_mm, (p.y() + zone_height / 2) * 1000 * px_per_mm};
+}
+
+cv::Mat warpToFrontView(const cv::Mat& camera_image, const std::array<Eigen::Vector2d, 4>& dot_pixels,
+                        const FrontView& view) {
+  const cv::Size size = view.size();
+  const cv::Point2f from[4] = {
+      {static_cast<float>(dot_pixels[0].x()), static_cast<float>(dot_pixels[0].y())},
+      {static_cast<float>(dot_pixels[1].x()), static_cast<float>(dot_pixels[1].y())},
+      {static_cast<float>(dot_pixels[2].x()), static_cast<float>(dot_pixels[2].y())},
+      {static_cast<float>(dot_pixels[3].x()), static_cast<float>(dot_pixels[3].y())}};
+  const float w = static_cast<float>(size.width - 1), h = static_cast<float>(size.height - 1);
+  const cv::Point2f to[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  cv::Mat grey;
+  if (camera_image.channels() == 3) {
+    cv::cvtColor(camera_image, grey, cv::COLOR_BGR2GRAY);
+  } else {
+    grey = camera_image;
+  }
+  cv::Mat front;
+  cv::warpPerspective(grey, front, cv::getPerspectiveTransform(from, to), size, cv::INTER_LINEAR,
+                      cv::BORDER_CONSTANT, cv::Scalar(255));
+  return front;
+}
+
+DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, int threshold) {
+  DrawingImage image;
+  cv::threshold(front_view_grey, image.ink, threshold, 255, cv::THRESH_BINARY_INV);
+  const int blank = static_cast<int>(std::lround(view.dot_blank_mm * view.px_per_mm));
+  const cv::Size size = view.size();
+  for (const cv::Point corner : {cv::Point(0, 0), cv::Point(size.width - 1, 0),
+                                 cv::Point(size.width - 1, size.height - 1), cv::Point(0, size.height - 1)}) {
+    cv::rectangle(image.ink, corner - cv::Point(blank, blank), corner + cv::Point(blank, blank),
+                  cv::Scalar(0), cv::FILLED);
+  }
+  cv::ximgproc::thinning(image.ink, image.centre_line, cv::ximgproc::THINNING_GUOHALL);
+  return image;
+}
+
+DrawingImage pathImage(const SheetPolylines& paths, const FrontView& view, double stroke_width_m) {
+  DrawingImage image;
+  image.ink = cv::Mat::zeros(view.size(), CV_8UC1);
+  image.centre_line = cv::Mat::zeros(view.size(), CV_8UC1);
+  constexpr int kShift = 3;
+  const double scale = 1 << kShift;
+  const int radius =
+      std::max(1, static_cast<int>(std::lround(stroke_width_m * 1000 * view.px_per_mm / 2 * scale)));
+  const int thickness = std::max(1, static_cast<int>(std::lround(stroke_width_m * 1000 * view.px_per_mm)));
+  for (const std::vector<Eigen::Vector2d>& path : paths) {
+    cv::Point previous;
+    for (size_t i = 0; i < path.size(); ++i) {
+      const cv::Point2d p = view.pixel(path[i]);
+      const cv::Point fixed(cvRound(p.x * scale), cvRound(p.y * scale));
+      cv::circle(image.ink, fixed, radius, cv::Scalar(255), cv::FILLED, cv::LINE_8, kShift);
+      if (i > 0) {
+        cv::line(image.ink, previous, fixed, cv::Scalar(255), thickness, cv::LINE_8, kShift);
+        cv::line(image.centre_line, previous, fixed, cv::Scalar(255), 1, cv::LINE_8, kShift);
+      } else {
+        cv::line(image.centre_line, fixed, fixed, cv::Scalar(255), 1, cv::LINE_8, kShift);
+      }
+      previous = fixed;
+    }
+  }
+  return image;
+}
+
+namespace {
+
+// Distances (mm) from every centre-line pixel of one image to the nearest
+// centre-line pixel of the other, through the other's distance transform.
+std::vector<float> distancesTo(const cv::Mat& from_line, const cv::Mat& to_line, double px_per_mm) {
+  std::vector<float> distances;
+  if (cv::countNonZero(to_line) == 0) return distances;
+  cv::Mat background = to_line == 0;
+  cv::Mat transform;
+  cv::distanceTransform(background, transform, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  for (int r = 0; r < from_line.rows; ++r) {
+    const unsigned char* line = from_line.ptr<unsigned char>(r);
+    const float* d = transform.ptr<float>(r);
+    for (int c = 0; c < from_line.cols; ++c) {
+      if (line[c]) distances.push_back(static_cast<float>(d[c] / px_per_mm));
+    }
+  }
+  return distances;
+}
+
+double mean(const std::vector<float>& values) {
+  double sum = 0;
+  for (float v : values) sum += v;
+  return values.empty() ? std::numeric_limits<double>::infinity() : sum / values.size();
+}
+
+double fractionWithin(const std::vector<float>& values, double limit) {
+  if (values.empty()) return 0.0;
+  return static_cast<double>(
+             std::count_if(values.begin(), values.end(), [&](float v) { return v <= limit; })) /
+         values.size();
+}
+
+}  // namespace
+
+DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingImage& drawn,
+                                  const FrontView& view, double tolerance_mm) {
+  DrawingComparison result;
+  const bool expected_empty = cv::countNonZero(expected.ink) == 0;
+  const bool drawn_empty = cv::countNonZero(drawn.ink) == 0;
+  result.match = expected_empty || drawn_empty
+                     ? std::numeric_limits<double>::infinity()
+                     : cv::matchShapes(expected.ink, drawn.ink, cv::CONTOURS_MATCH_I1, 0);
+  const std::vector<float> drawn_to_expected =
+      distancesTo(drawn.centre_line, expected.centre_line, view.px_per_mm);
+  const std::vector<float> expected_to_drawn =
+      distancesTo(expected.centre_line, drawn.centre_line, view.px_per_mm);
+  if (expected_to_drawn.empty() || drawn_to_expected.empty()) {
+    // Nothing drawn, or nothing expected: no distances to speak of; all the
+    // ink there is, is spurious.
+    result.chamfer_mm = result.p95_distance_mm = std::numeric_limits<double>::infinity();
+    result.coverage = 0.0;
+    result.spurious_ink = drawn_empty ? 0.0 : 1.0;
+    return result;
+  }
+  result.chamfer_mm = 0.5 * (mean(drawn_to_expected) + mean(expected_to_drawn));
+  std::vector<float> all = drawn_to_expected;
+  all.insert(all.end(), expected_to_drawn.begin(), expected_to_drawn.end());
+  const size_t p95 = std::min(all.size() - 1, static_cast<size_t>(std::ceil(0.95 * all.size())) - 1);
+  std::nth_element(all.begin(), all.begin() + p95, all.end());
+  result.p95_distance_mm = all[p95];
+  result.coverage = fractionWithin(expected_to_drawn, tolerance_mm);
+  result.spurious_ink = 1.0 - fractionWithin(drawn_to_expected, tolerance_mm);
+  return result;
+}
+
+}  // namespace baxter

@@ -1,0 +1,178 @@
+#include "planning/shapes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace baxter {
+namespace {
+
+// Chords per full turn so that none strays more than tolerance from a
+// circle of the given radius; a multiple of four, so that the leftmost,
+// topmost, rightmost and lowest points are vertices (and half circles end
+// and peak on vertices).
+int chordsPerTurn(double radius, double tolerance) {
+  const double step = 2 * std::acos(std::max(-1.0, 1.0 - tolerance / radius));
+  const int chords = std::max(8, static_cast<int>(std::ceil(2 * M_PI / step)));
+  return (chords + 3) / 4 * 4;
+}
+
+// The arc centre + radius (cos a, sin a) for a from `from` to `to` (rad, in
+// the sheet's y-down frame, so increasing a turns clockwise as seen).
+Stroke arc(const Eigen::Vector2d& centre, double radius, double from, double to, double tolerance) {
+  const int n = std::max(
+      2, static_cast<int>(std::ceil(chordsPerTurn(radius, tolerance) * std::abs(to - from) / (2 * M_PI))));
+  Stroke stroke;
+  for (int i = 0; i <= n; ++i) {
+    const double a = from + (to - from) * i / n;
+    stroke.points.push_back(centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return stroke;
+}
+
+void requirePositive(double value, const std::string& what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::runtime_error(what + " must be positive, not " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+std::vector<Stroke> rectangleShape(double width, double height, const Eigen::Vector2d& centre) {
+  requirePositive(width, "rectangle: the width");
+  requirePositive(height, "rectangle: the height");
+  const double x = width / 2, y = height / 2;
+  Stroke stroke;
+  stroke.points = {centre + Eigen::Vector2d(-x, -y), centre + Eigen::Vector2d(x, -y),
+                   centre + Eigen::Vector2d(x, y), centre + Eigen::Vector2d(-x, y),
+                   centre + Eigen::Vector2d(-x, -y)};
+  return {stroke};
+}
+
+std::vector<Stroke> circleShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+  requirePositive(diameter, "circle: the diameter");
+  Stroke stroke = arc(centre, diameter / 2, M_PI, 3 * M_PI, tolerance);
+  stroke.points.back() = stroke.points.front();  // exactly closed
+  return {stroke};
+}
+
+std::vector<Stroke> smileyShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+  requirePositive(diameter, "smiley: the diameter");
+  std::vector<Stroke> strokes = circleShape(diameter, centre, tolerance);
+  const double eye_radius = 0.07 * diameter;
+  for (const double side : {-1.0, 1.0}) {
+    const Eigen::Vector2d eye = centre + diameter * Eigen::Vector2d(0.17 * side, -0.10);
+    strokes.push_back(arc(eye, eye_radius, M_PI, 2 * M_PI, tolerance));  // over the top
+  }
+  const Eigen::Vector2d mouth = centre + diameter * Eigen::Vector2d(0.0, 0.05);
+  strokes.push_back(arc(mouth, 0.25 * diameter, M_PI, 0.0, tolerance));  // through the bottom
+  return strokes;
+}
+
+Eigen::Vector2d TicTacToeBoard::cellCentre(int row, int column) const {
+  if (row < 0 || row > 2 || column < 0 || column > 2) {
+    throw std::runtime_error("tic-tac-toe: no cell at row " + std::to_string(row) + ", column " +
+                             std::to_string(column) + " (0 to 2 each)");
+  }
+  return centre + cellSize() * Eigen::Vector2d(column - 1, row - 1);
+}
+
+std::vector<Stroke> boardShape(const TicTacToeBoard& board) {
+  requirePositive(board.size, "board: the size");
+  const double half = board.size / 2, line = board.size / 6;
+  std::vector<Stroke> strokes;
+  for (const double x : {-line, line}) {
+    strokes.push_back({{board.centre + Eigen::Vector2d(x, -half), board.centre + Eigen::Vector2d(x, half)}});
+  }
+  for (const double y : {-line, line}) {
+    strokes.push_back({{board.centre + Eigen::Vector2d(-half, y), board.centre + Eigen::Vector2d(half, y)}});
+  }
+  return strokes;
+}
+
+std::vector<Stroke> crossShape(double size, const Eigen::Vector2d& centre) {
+  requirePositive(size, "cross: the size");
+  const double h = size / 2;
+  return {Stroke{{centre + Eigen::Vector2d(-h, -h), centre + Eigen::Vector2d(h, h)}},
+          Stroke{{centre + Eigen::Vector2d(h, -h), centre + Eigen::Vector2d(-h, h)}}};
+}
+
+std::vector<Stroke> circleMarkShape(double size, const Eigen::Vector2d& centre, double tolerance) {
+  return circleShape(size, centre, tolerance);
+}
+
+bool isShapeSpec(const std::string& text) { return text.rfind("shape:", 0) == 0; }
+
+std::string shapeSpecHelp() {
+  return "shape:rectangle[:WxH] (default 300x150), shape:circle[:D] (100), shape:smiley[:D] (200), "
+         "shape:board[:S] (150), shape:cross[:S] (30), shape:circle-mark[:S] (30), "
+         "shape:cross@ROW,COL or shape:circle-mark@ROW,COL (the mark in a cell of a 150 mm board, "
+         "rows 1-3 from the top, columns 1-3 from the left); sizes in millimetres";
+}
+
+std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d& centre) {
+  if (!isShapeSpec(spec)) throw std::runtime_error(spec + ": not a shape (a shape starts with \"shape:\")");
+  std::string rest = spec.substr(6);
+  auto fail = [&](const std::string& what) -> std::runtime_error {
+    return std::runtime_error(spec + ": " + what + " (shapes: " + shapeSpecHelp() + ")");
+  };
+  // An optional @ROW,COL puts a game mark in a cell.
+  int row = -1, column = -1;
+  const size_t at = rest.find('@');
+  if (at != std::string::npos) {
+    char extra = 0;
+    if (std::sscanf(rest.c_str() + at + 1, "%d,%d%c", &row, &column, &extra) != 2 || row < 1 || row > 3 ||
+        column < 1 || column > 3) {
+      throw fail("the cell must be @ROW,COL with rows and columns 1 to 3");
+    }
+    rest = rest.substr(0, at);
+  }
+  const size_t colon = rest.find(':');
+  std::string name = rest.substr(0, colon);
+  if (name == "circle_mark") name = "circle-mark";  // the scenarios' spelling
+  const std::string size = colon == std::string::npos ? "" : rest.substr(colon + 1);
+  auto millimetres = [&](double fallback) {
+    if (size.empty()) return fallback / 1000.0;
+    char* end = nullptr;
+    const double value = std::strtod(size.c_str(), &end);
+    if (end == size.c_str() || *end != '\0' || !(value > 0) || !std::isfinite(value)) {
+      throw fail("the size \"" + size + "\" is not a positive number of millimetres");
+    }
+    return value / 1000.0;
+  };
+  if (row > 0 && name != "cross" && name != "circle-mark")
+    throw fail("only cross and circle-mark go in a cell");
+  if (row > 0 && !size.empty()) throw fail("a mark in a cell takes its size from the cell");
+  TicTacToeBoard board;
+  board.centre = centre;
+  if (name == "rectangle") {
+    double width = 300, height = 150;
+    if (!size.empty()) {
+      char extra = 0;
+      if (std::sscanf(size.c_str(), "%lfx%lf%c", &width, &height, &extra) != 2 || !(width > 0) ||
+          !(height > 0)) {
+        throw fail("the size must be WxH in millimetres, e.g. shape:rectangle:300x150");
+      }
+    }
+    return rectangleShape(width / 1000.0, height / 1000.0, centre);
+  }
+  if (name == "circle") return circleShape(millimetres(100), centre);
+  if (name == "smiley") return smileyShape(millimetres(200), centre);
+  if (name == "board") {
+    board.size = millimetres(150);
+    return boardShape(board);
+  }
+  if (name == "cross") {
+    if (row > 0) return crossShape(board.markSize(), board.cellCentre(row - 1, column - 1));
+    return crossShape(millimetres(30), centre);
+  }
+  if (name == "circle-mark") {
+    if (row > 0) return circleMarkShape(board.markSize(), board.cellCentre(row - 1, column - 1));
+    return circleMarkShape(millimetres(30), centre);
+  }
+  throw fail("no shape called \"" + name + "\"");
+}
+
+}  // namespace baxter

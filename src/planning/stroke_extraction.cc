@@ -1,0 +1,832 @@
+#include "planning/stroke_extraction.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+#include <stdexcept>
+
+namespace baxter {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Grey levels of any image OpenCV reads: colour to grey, transparency over
+// white paper, deeper pixels scaled to 8 bits.
+cv::Mat greyImage(const cv::Mat& image) {
+  cv::Mat eight_bit = image;
+  if (image.depth() != CV_8U) {
+    double scale = 1.0;
+    if (image.depth() == CV_16U) scale = 255.0 / 65535.0;
+    if (image.depth() == CV_32F || image.depth() == CV_64F) scale = 255.0;
+    image.convertTo(eight_bit, CV_8U, scale);
+  }
+  cv::Mat grey;
+  switch (eight_bit.channels()) {
+    case 1:
+      grey = eight_bit;
+      break;
+    case 3:
+      cv::cvtColor(eight_bit, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case 4: {
+      std::vector<cv::Mat> channels;
+      cv::split(eight_bit, channels);
+      cv::Mat colour, alpha;
+      cv::merge(std::vector<cv::Mat>{channels[0], channels[1], channels[2]}, colour);
+      cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+      channels[3].convertTo(alpha, CV_32F, 1.0 / 255.0);
+      cv::Mat grey_f;
+      grey.convertTo(grey_f, CV_32F);
+      grey_f = grey_f.mul(alpha) + 255.0f * (1.0f - alpha);
+      grey_f.convertTo(grey, CV_8U);
+      break;
+    }
+    default:
+      throw std::runtime_error("unsupported number of channels " + std::to_string(eight_bit.channels()));
+  }
+  return grey;
+}
+
+// The thinned image as a graph: pixels of degree other than two (under
+// m-adjacency, so that a staircase is a simple path and not a chain of
+// triangles) are nodes, clustered when they touch; the runs of degree-two
+// pixels between them are edges.
+class SkeletonGraph {
+ public:
+  struct Edge {
+    std::vector<int> pixels;  // indices into the padded image, from node[0] to node[1]
+    std::array<int, 2> node{-1, -1};
+    bool alive = true;
+    bool closed = false;  // a loop with no node on it
+  };
+
+  explicit SkeletonGraph(const cv::Mat& skeleton) : image_(skeleton), width_(skeleton.cols) {
+    for (int y = 1; y < image_.rows - 1; ++y) {
+      const uchar* row = image_.ptr<uchar>(y);
+      for (int x = 1; x < image_.cols - 1; ++x) {
+        if (row[x]) pixels_.push_back(y * width_ + x);
+      }
+    }
+    node_of_.assign(image_.total(), -1);
+    degree_.assign(image_.total(), 0);
+    int neighbours[8];
+    for (int p : pixels_) degree_[p] = static_cast<uchar>(mNeighbours(p, neighbours));
+    clusterNodes();
+    traceEdges();
+  }
+
+  std::vector<Edge>& edges() { return edges_; }
+  int nodeCount() const { return static_cast<int>(node_root_.size()); }
+  // A node after merges.
+  int root(int node) {
+    while (node_root_[node] != node) node = node_root_[node] = node_root_[node_root_[node]];
+    return node;
+  }
+  void mergeNodes(int a, int b) { node_root_[root(a)] = root(b); }
+  // The pixels of one node as first found (before merges).
+  const std::vector<int>& nodePixels(int node) const { return node_pixels_[node]; }
+  Eigen::Vector2d position(int pixel) const { return Eigen::Vector2d(pixel % width_, pixel / width_); }
+
+ private:
+  bool set(int p) const { return image_.data[p] != 0; }
+
+  // m-adjacency: the four side neighbours, and a diagonal one only when
+  // neither pixel beside both is set.
+  int mNeighbours(int p, int* out) const {
+    int n = 0;
+    const int up = p - width_, down = p + width_;
+    const bool l = set(p - 1), r = set(p + 1), u = set(up), d = set(down);
+    if (l) out[n++] = p - 1;
+    if (r) out[n++] = p + 1;
+    if (u) out[n++] = up;
+    if (d) out[n++] = down;
+    if (!u && !l && set(up - 1)) out[n++] = up - 1;
+    if (!u && !r && set(up + 1)) out[n++] = up + 1;
+    if (!d && !l && set(down - 1)) out[n++] = down - 1;
+    if (!d && !r && set(down + 1)) out[n++] = down + 1;
+    return n;
+  }
+
+  void clusterNodes() {
+    const int offsets[8] = {-width_ - 1, -width_, -width_ + 1, -1, 1, width_ - 1, width_, width_ + 1};
+    for (int p : pixels_) {
+      if (degree_[p] == 2 || node_of_[p] >= 0) continue;
+      const int id = static_cast<int>(node_pixels_.size());
+      node_pixels_.emplace_back();
+      std::vector<int> stack{p};
+      node_of_[p] = id;
+      while (!stack.empty()) {
+        const int q = stack.back();
+        stack.pop_back();
+        node_pixels_[id].push_back(q);
+        for (int offset : offsets) {
+          const int r = q + offset;
+          if (set(r) && degree_[r] != 2 && node_of_[r] < 0) {
+            node_of_[r] = id;
+            stack.push_back(r);
+          }
+        }
+      }
+    }
+    node_root_.resize(node_pixels_.size());
+    std::iota(node_root_.begin(), node_root_.end(), 0);
+  }
+
+  void traceEdges() {
+    std::vector<uchar> visited(image_.total(), 0);
+    int neighbours[8], next_neighbours[8];
+    for (size_t node = 0; node < node_pixels_.size(); ++node) {
+      for (int p : node_pixels_[node]) {
+        const int count = mNeighbours(p, neighbours);
+        for (int k = 0; k < count; ++k) {
+          const int q = neighbours[k];
+          if (node_of_[q] >= 0 || visited[q]) continue;
+          Edge edge;
+          edge.pixels = {p, q};
+          edge.node[0] = static_cast<int>(node);
+          visited[q] = 1;
+          int previous = p, current = q;
+          while (true) {
+            const int n = mNeighbours(current, next_neighbours);
+            int next = -1;
+            for (int j = 0; j < n; ++j) {
+              if (next_neighbours[j] != previous) next = next_neighbours[j];
+            }
+            if (next < 0 || (node_of_[next] < 0 && visited[next])) break;
+            edge.pixels.push_back(next);
+            if (node_of_[next] >= 0) {
+              edge.node[1] = node_of_[next];
+              break;
+            }
+            visited[next] = 1;
+            previous = current;
+            current = next;
+          }
+          if (edge.node[1] < 0) edge.node[1] = edge.node[0];  // cannot happen on a clean skeleton
+          edges_.push_back(std::move(edge));
+        }
+      }
+    }
+    // What is left of degree two are loops without any node.
+    for (int p : pixels_) {
+      if (degree_[p] != 2 || visited[p]) continue;
+      Edge loop;
+      loop.closed = true;
+      int previous = -1, current = p;
+      while (!visited[current]) {
+        visited[current] = 1;
+        loop.pixels.push_back(current);
+        const int n = mNeighbours(current, next_neighbours);
+        int next = -1;
+        for (int j = 0; j < n; ++j) {
+          if (next_neighbours[j] != previous && !visited[next_neighbours[j]]) {
+            next = next_neighbours[j];
+            break;
+          }
+        }
+        if (next < 0) break;
+        previous = current;
+        current = next;
+      }
+      loop.pixels.push_back(loop.pixels.front());
+      edges_.push_back(std::move(loop));
+    }
+  }
+
+  const cv::Mat& image_;
+  int width_;
+  std::vector<int> pixels_;
+  std::vector<int> node_of_;
+  std::vector<uchar> degree_;
+  std::vector<std::vector<int>> node_pixels_;
+  std::vector<int> node_root_;
+  std::vector<Edge> edges_;
+};
+
+double pathLength(const std::vector<Eigen::Vector2d>& path) {
+  double length = 0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+// One end of an edge at a node.
+struct EdgeEnd {
+  int edge = -1;
+  int end = 0;  // 0: the edge's first pixel, 1: its last
+  bool operator==(const EdgeEnd& other) const { return edge == other.edge && end == other.end; }
+};
+
+// The skeleton graph traced into long strokes: junctions merged, spurs
+// dropped, pass-through nodes dissolved, then pieces joined at junctions by
+// their straightest continuation. Every edge is used exactly once.
+std::vector<std::vector<Eigen::Vector2d>> traceSkeleton(const cv::Mat& skeleton, double line_width_px,
+                                                        const StrokeExtractionConfig& config) {
+  SkeletonGraph graph(skeleton);
+  std::vector<SkeletonGraph::Edge>& edges = graph.edges();
+  std::vector<std::vector<Eigen::Vector2d>> paths(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e) {
+    for (int p : edges[e].pixels) paths[e].push_back(graph.position(p));
+  }
+  std::vector<double> lengths(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e) lengths[e] = pathLength(paths[e]);
+
+  // Thick lines crossing at an angle a leave a bridge of about w / sin(a):
+  // twice the width takes crossings down to 30 degrees.
+  const double merge_length = config.junction_merge_px > 0 ? config.junction_merge_px : 2 * line_width_px;
+  const double spur_length =
+      config.spur_length_px > 0 ? config.spur_length_px : std::max(3.0, 2.0 * line_width_px);
+
+  auto degrees = [&]() {
+    std::vector<int> degree(graph.nodeCount(), 0);
+    for (const auto& edge : edges) {
+      if (!edge.alive || edge.closed) continue;
+      ++degree[graph.root(edge.node[0])];
+      ++degree[graph.root(edge.node[1])];
+    }
+    return degree;
+  };
+
+  // Thinning splits a crossing of thick lines into two junctions joined by
+  // a short bridge: one junction it is.
+  {
+    const std::vector<int> degree = degrees();
+    for (size_t e = 0; e < edges.size(); ++e) {
+      auto& edge = edges[e];
+      if (!edge.alive || edge.closed) continue;
+      const int a = graph.root(edge.node[0]), b = graph.root(edge.node[1]);
+      if (a != b && degree[a] >= 3 && degree[b] >= 3 && lengths[e] <= merge_length) {
+        graph.mergeNodes(a, b);
+        edge.alive = false;
+      }
+    }
+    for (size_t e = 0; e < edges.size(); ++e) {
+      auto& edge = edges[e];
+      if (edge.alive && !edge.closed && graph.root(edge.node[0]) == graph.root(edge.node[1]) &&
+          lengths[e] <= 2 * merge_length + 2)
+        edge.alive = false;  // a tiny loop inside a junction
+    }
+  }
+
+  // Spurs: short branches ending freely at a junction, dropped shortest
+  // first while the junction keeps two branches, so that a small star keeps
+  // its longest line.
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<int> degree = degrees();
+    std::vector<int> candidates;
+    for (size_t e = 0; e < edges.size(); ++e) {
+      const auto& edge = edges[e];
+      if (!edge.alive || edge.closed || lengths[e] >= spur_length) continue;
+      const int a = graph.root(edge.node[0]), b = graph.root(edge.node[1]);
+      if ((degree[a] == 1 && degree[b] >= 3) || (degree[b] == 1 && degree[a] >= 3)) candidates.push_back(e);
+    }
+    std::sort(candidates.begin(), candidates.end(), [&](int x, int y) { return lengths[x] < lengths[y]; });
+    bool changed = false;
+    for (int e : candidates) {
+      const int a = graph.root(edges[e].node[0]), b = graph.root(edges[e].node[1]);
+      const int junction = degree[a] >= 3 ? a : b;
+      if (degree[junction] <= 2) continue;
+      edges[e].alive = false;
+      --degree[a];
+      --degree[b];
+      changed = true;
+    }
+    if (!changed) break;
+  }
+
+  // Pass-through nodes (two branches left) join their two edges into one.
+  std::vector<std::vector<EdgeEnd>> incident(graph.nodeCount());
+  auto rebuildIncidence = [&]() {
+    for (auto& list : incident) list.clear();
+    for (size_t e = 0; e < edges.size(); ++e) {
+      if (!edges[e].alive || edges[e].closed) continue;
+      incident[graph.root(edges[e].node[0])].push_back({static_cast<int>(e), 0});
+      incident[graph.root(edges[e].node[1])].push_back({static_cast<int>(e), 1});
+    }
+  };
+  rebuildIncidence();
+  for (int node = 0; node < graph.nodeCount(); ++node) {
+    if (graph.root(node) != node) continue;
+    while (incident[node].size() == 2) {
+      const EdgeEnd first = incident[node][0], second = incident[node][1];
+      if (first.edge == second.edge) {
+        edges[first.edge].closed = true;  // a loop through this node only
+        incident[node].clear();
+        break;
+      }
+      // The joined path runs first's far end -> node -> second's far end.
+      std::vector<Eigen::Vector2d> joined = paths[first.edge];
+      if (first.end == 0) std::reverse(joined.begin(), joined.end());
+      std::vector<Eigen::Vector2d> tail = paths[second.edge];
+      if (second.end == 1) std::reverse(tail.begin(), tail.end());
+      joined.insert(joined.end(), tail.begin() + ((tail.front() - joined.back()).norm() == 0 ? 1 : 0),
+                    tail.end());
+      SkeletonGraph::Edge merged;
+      merged.node[0] = graph.root(edges[first.edge].node[1 - first.end]);
+      merged.node[1] = graph.root(edges[second.edge].node[1 - second.end]);
+      edges[first.edge].alive = edges[second.edge].alive = false;
+      const int id = static_cast<int>(edges.size());
+      edges.push_back(merged);
+      paths.push_back(std::move(joined));
+      lengths.push_back(pathLength(paths.back()));
+      incident[node].clear();
+      for (int end = 0; end < 2; ++end) {
+        auto& list = incident[merged.node[end]];
+        const EdgeEnd old =
+            end == 0 ? EdgeEnd{first.edge, 1 - first.end} : EdgeEnd{second.edge, 1 - second.end};
+        auto it = std::find(list.begin(), list.end(), old);
+        if (it != list.end()) *it = {id, end};
+      }
+      if (merged.node[0] == merged.node[1] && incident[merged.node[0]].size() == 2 &&
+          incident[merged.node[0]][0].edge == id && incident[merged.node[0]][1].edge == id) {
+        edges[id].closed = true;
+        incident[merged.node[0]].clear();
+      }
+    }
+  }
+
+  // Junctions: pair the branch ends by their straightest continuation.
+  // Far enough along each branch to see past the junction's blur, near
+  // enough that a curve still points where it goes on.
+  const int direction_reach = static_cast<int>(std::max(3.0, 1.5 * line_width_px));
+  auto leavingDirection = [&](const EdgeEnd& end) {
+    const auto& path = paths[end.edge];
+    const int n = static_cast<int>(path.size());
+    const int k = std::min(n - 1, direction_reach);
+    const Eigen::Vector2d from = end.end == 0 ? path[0] : path[n - 1];
+    const Eigen::Vector2d to = end.end == 0 ? path[k] : path[n - 1 - k];
+    const Eigen::Vector2d d = to - from;
+    return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
+  };
+  std::map<std::pair<int, int>, EdgeEnd> partner;
+  auto key = [](const EdgeEnd& end) { return std::make_pair(end.edge, end.end); };
+  for (int node = 0; node < graph.nodeCount(); ++node) {
+    if (graph.root(node) != node || incident[node].size() < 3) continue;
+    const auto& ends = incident[node];
+    struct Pairing {
+      double turn;
+      size_t a, b;
+    };
+    std::vector<Pairing> pairings;
+    for (size_t i = 0; i < ends.size(); ++i) {
+      for (size_t j = i + 1; j < ends.size(); ++j) {
+        const double straightness = -leavingDirection(ends[i]).dot(leavingDirection(ends[j]));
+        pairings.push_back({std::acos(std::clamp(straightness, -1.0, 1.0)), i, j});
+      }
+    }
+    std::sort(pairings.begin(), pairings.end(),
+              [](const Pairing& x, const Pairing& y) { return x.turn < y.turn; });
+    std::vector<bool> taken(ends.size(), false);
+    for (const Pairing& p : pairings) {
+      if (taken[p.a] || taken[p.b]) continue;
+      taken[p.a] = taken[p.b] = true;
+      partner[key(ends[p.a])] = ends[p.b];
+      partner[key(ends[p.b])] = ends[p.a];
+    }
+  }
+
+  // Chains: from every free end along edges and through partnered ends;
+  // what remains are loops through junctions, then the plain loops.
+  // Strokes meet at the centre of a junction, where the lines cross: its
+  // pixels (all of them, after merges) averaged.
+  std::vector<Eigen::Vector2d> centre(graph.nodeCount(), Eigen::Vector2d::Zero());
+  {
+    std::vector<int> count(graph.nodeCount(), 0);
+    for (int node = 0; node < graph.nodeCount(); ++node) {
+      for (int p : graph.nodePixels(node)) {
+        centre[graph.root(node)] += graph.position(p);
+        ++count[graph.root(node)];
+      }
+    }
+    for (int node = 0; node < graph.nodeCount(); ++node) {
+      if (count[node] > 0) centre[node] /= count[node];
+    }
+  }
+  auto addJunctionCentre = [&](const EdgeEnd& end, std::vector<Eigen::Vector2d>& chain) {
+    const int node = graph.root(edges[end.edge].node[end.end]);
+    if (incident[node].size() < 3) return;
+    if (chain.empty() || (chain.back() - centre[node]).norm() > 0.5) chain.push_back(centre[node]);
+  };
+  std::vector<bool> used(edges.size(), false);
+  std::vector<std::vector<Eigen::Vector2d>> strokes;
+  std::vector<bool> stroke_closed;
+  auto walk = [&](const EdgeEnd start) {
+    std::vector<Eigen::Vector2d> chain;
+    addJunctionCentre(start, chain);
+    EdgeEnd at = start;
+    bool closed = false;
+    while (true) {
+      used[at.edge] = true;
+      std::vector<Eigen::Vector2d> piece = paths[at.edge];
+      if (at.end == 1) std::reverse(piece.begin(), piece.end());
+      const size_t skip = !chain.empty() && (piece.front() - chain.back()).norm() == 0 ? 1 : 0;
+      chain.insert(chain.end(), piece.begin() + skip, piece.end());
+      const EdgeEnd far{at.edge, 1 - at.end};
+      addJunctionCentre(far, chain);
+      const auto it = partner.find(key(far));
+      if (it == partner.end()) break;
+      if (used[it->second.edge]) {
+        closed = it->second == start;
+        break;
+      }
+      at = it->second;
+    }
+    strokes.push_back(std::move(chain));
+    stroke_closed.push_back(closed);
+  };
+  for (size_t e = 0; e < edges.size(); ++e) {
+    if (!edges[e].alive || edges[e].closed || used[e]) continue;
+    for (int end = 0; end < 2 && !used[e]; ++end) {
+      if (!partner.count(key({static_cast<int>(e), end}))) walk({static_cast<int>(e), end});
+    }
+  }
+  for (size_t e = 0; e < edges.size(); ++e) {
+    if (!edges[e].alive || used[e]) continue;
+    if (edges[e].closed) {
+      used[e] = true;
+      strokes.push_back(paths[e]);
+      stroke_closed.push_back(true);
+    } else {
+      walk({static_cast<int>(e), 0});
+    }
+  }
+
+  // Specks: isolated pieces and blobs without edges.
+  std::vector<std::vector<Eigen::Vector2d>> kept;
+  for (size_t s = 0; s < strokes.size(); ++s) {
+    auto& stroke = strokes[s];
+    if (stroke.empty()) continue;
+    if (pathLength(stroke) < config.speck_length_px) continue;
+    if (stroke_closed[s] && (stroke.front() - stroke.back()).norm() > 0) stroke.push_back(stroke.front());
+    kept.push_back(std::move(stroke));
+  }
+  return kept;
+}
+
+// The thesis's two steps: external contours, erased, then the rest.
+std::vector<std::vector<Eigen::Vector2d>> traceThesisContours(const cv::Mat& skeleton) {
+  std::vector<std::vector<cv::Point>> external, internal;
+  cv::findContours(skeleton, external, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::Mat remaining = skeleton.clone();
+  cv::drawContours(remaining, external, -1, cv::Scalar(0), 1);
+  cv::findContours(remaining, internal, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  std::vector<std::vector<Eigen::Vector2d>> strokes;
+  for (const auto* contours : {&external, &internal}) {
+    for (const auto& contour : *contours) {
+      std::vector<Eigen::Vector2d> stroke;
+      for (const cv::Point& p : contour) stroke.emplace_back(p.x, p.y);
+      if (stroke.size() > 1) stroke.push_back(stroke.front());  // a contour is a closed chain
+      strokes.push_back(std::move(stroke));
+    }
+  }
+  return strokes;
+}
+
+// The pixel path averaged along itself over +-2 pixels: the staircase of a
+// digital curve (half a pixel either way) shrinks to a fraction of that, so
+// that Douglas-Peucker follows the curve and not its pixels. Open ends stay
+// where they are; corners are put back from the raw pixels afterwards.
+constexpr int kSmoothingReach = 2;  // pixels along the path either way
+
+std::vector<Eigen::Vector2d> smoothAlong(const std::vector<Eigen::Vector2d>& path) {
+  const int reach = kSmoothingReach;
+  const int n = static_cast<int>(path.size());
+  const bool closed = n > 3 && (path.front() - path.back()).norm() == 0;
+  std::vector<Eigen::Vector2d> smooth(path);
+  if (n < 3) return smooth;
+  const int ring = closed ? n - 1 : n;
+  for (int i = 0; i < ring; ++i) {
+    const int r = closed ? reach : std::min({reach, i, n - 1 - i});
+    if (r == 0) continue;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = -r; k <= r; ++k) sum += path[((i + k) % ring + ring) % ring];
+    smooth[i] = sum / (2 * r + 1);
+  }
+  if (closed) smooth.back() = smooth.front();
+  return smooth;
+}
+
+// Douglas-Peucker through OpenCV, as indices into the path (so that corners
+// can be refined from its pixels). A closed path is cut at its start and at
+// the point farthest from it, so that the start stays a vertex.
+std::vector<size_t> simplify(const std::vector<Eigen::Vector2d>& path, double tolerance) {
+  std::vector<size_t> indices;
+  if (path.size() < 3 || tolerance <= 0) {
+    for (size_t i = 0; i < path.size(); ++i) indices.push_back(i);
+    return indices;
+  }
+  // OpenCV returns a subset of the points, in order and unchanged: walking
+  // the path finds their indices.
+  auto simplifyRange = [&](size_t begin, size_t end) {
+    std::vector<cv::Point2f> points, kept;
+    for (size_t i = begin; i < end; ++i) {
+      points.emplace_back(static_cast<float>(path[i].x()), static_cast<float>(path[i].y()));
+    }
+    cv::approxPolyDP(points, kept, tolerance, false);
+    size_t i = 0;
+    for (const cv::Point2f& p : kept) {
+      while (i < points.size() && points[i] != p) ++i;
+      if (i == points.size()) break;
+      if (indices.empty() || indices.back() != begin + i) indices.push_back(begin + i);
+    }
+  };
+  const bool closed = (path.front() - path.back()).norm() == 0;
+  if (!closed) {
+    simplifyRange(0, path.size());
+    return indices;
+  }
+  size_t far = 0;
+  for (size_t i = 0; i < path.size(); ++i) {
+    if ((path[i] - path[0]).squaredNorm() > (path[far] - path[0]).squaredNorm()) far = i;
+  }
+  if (far == 0) return {0};
+  simplifyRange(0, far + 1);
+  simplifyRange(far, path.size());
+  return indices;
+}
+
+// A straight line fitted to pixels (their principal axis), with the largest
+// distance of a pixel from it.
+struct FittedLine {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::Zero();
+  double largest_distance = 1e300;
+};
+
+FittedLine fitLine(const std::vector<Eigen::Vector2d>& path, size_t from, size_t to) {
+  FittedLine line;
+  if (to < from + 1) return line;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (size_t i = from; i <= to; ++i) mean += path[i];
+  mean /= static_cast<double>(to - from + 1);
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (size_t i = from; i <= to; ++i) scatter += (path[i] - mean) * (path[i] - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  line.point = mean;
+  line.direction = solver.eigenvectors().col(1);
+  const Eigen::Vector2d normal = solver.eigenvectors().col(0);
+  line.largest_distance = 0;
+  for (size_t i = from; i <= to; ++i) {
+    line.largest_distance = std::max(line.largest_distance, std::abs(normal.dot(path[i] - mean)));
+  }
+  return line;
+}
+
+// Thinning rounds the corner of a thick line over a few short segments,
+// and pulls an acute tip back by most of a line width; the corner the pen
+// should draw is where the two straight sides meet. Each long, straight
+// segment gets a line fitted to its own pixels (ends trimmed, where the
+// corners bend them); where two such lines turn by 30 degrees or more with
+// at most a short run between, their intersection replaces the run. The
+// fitted lines also put plain corners at sub-pixel accuracy.
+std::vector<Eigen::Vector2d> restoreCorners(const std::vector<Eigen::Vector2d>& path,
+                                            const std::vector<Eigen::Vector2d>& smooth,
+                                            const std::vector<size_t>& index, double line_width_px) {
+  std::vector<Eigen::Vector2d> vertices;
+  for (size_t i : index) vertices.push_back(smooth[i]);
+  const bool closed = index.size() > 3 && (path[index.front()] - path[index.back()]).norm() == 0;
+  const size_t segments = index.size() - 1;
+  const size_t vertex_count = closed ? segments : index.size();  // on a loop the last vertex is the first
+  if (segments < 2) return vertices;
+  const double w = line_width_px;
+  std::vector<FittedLine> lines(segments);
+  std::vector<bool> straight(segments, false);
+  std::vector<double> chord(segments);
+  // Sides are longer than the rounding of thinning and of the smoothing.
+  const double side = std::max(2 * w, 3.0 * kSmoothingReach);
+  for (size_t s = 0; s < segments; ++s) {
+    chord[s] = (path[index[s + 1]] - path[index[s]]).norm();
+    if (chord[s] < side) continue;
+    const size_t span = index[s + 1] - index[s];
+    const size_t trim =
+        std::min(static_cast<size_t>(std::max(std::ceil(w), static_cast<double>(kSmoothingReach))), span / 4);
+    lines[s] = fitLine(path, index[s] + trim, index[s + 1] - trim);
+    if (lines[s].direction.dot(path[index[s + 1]] - path[index[s]]) < 0) lines[s].direction *= -1;
+    // A digital straight line strays half a pixel from its axis; an arc of
+    // that length bows further.
+    straight[s] = lines[s].largest_distance <= 0.75;
+  }
+  std::vector<bool> removed(vertex_count, false);
+  for (size_t a = 0; a < segments; ++a) {
+    if (!straight[a]) continue;
+    // The next straight segment b, with only short ones between.
+    size_t b = a, steps = 0;
+    double run = 0;
+    bool found = false;
+    while (++steps < segments) {
+      b = (b + 1) % segments;
+      if (!closed && b <= a) break;
+      if (straight[b]) {
+        found = true;
+        break;
+      }
+      if (chord[b] >= side) break;  // a long curved piece: not a corner
+      run += chord[b];
+    }
+    // The run: thinning's rounding, and the smoothing's own on both sides.
+    if (!found || b == a || run > 3 * w + 2 * kSmoothingReach) continue;
+    // A corner's sides are long beside its rounding; a circle's chords are
+    // not (and turn as much over a few of them).
+    if (chord[a] < 2 * run || chord[b] < 2 * run) continue;
+    const Eigen::Vector2d da = lines[a].direction, db = lines[b].direction;
+    const double turn = std::acos(std::clamp(da.dot(db), -1.0, 1.0));
+    if (turn < 30.0 * M_PI / 180.0 || turn > 170.0 * M_PI / 180.0) continue;
+    // lines[a].point + s da = lines[b].point + t db
+    Eigen::Matrix2d m;
+    m << da, -db;
+    const Eigen::Vector2d st = m.inverse() * (lines[b].point - lines[a].point);
+    const Eigen::Vector2d corner = lines[a].point + st.x() * da;
+    // The run's vertices: a + 1 .. b (modulo on a loop).
+    double nearest = 1e300;
+    for (size_t v = a + 1;; ++v) {
+      nearest = std::min(nearest, (vertices[v % vertex_count] - corner).norm());
+      if (v % vertex_count == b % vertex_count) break;
+    }
+    // Thinning leaves a rounded corner within about a line width of where the
+    // sides meet (an acute tip of 45 degrees 0.8 of one); a tight curve
+    // between two straight pieces lies further inside.
+    if (nearest > w + 1.0) continue;
+    for (size_t v = a + 1;; ++v) {
+      removed[v % vertex_count] = true;
+      if (v % vertex_count == b % vertex_count) break;
+    }
+    removed[(a + 1) % vertex_count] = false;
+    vertices[(a + 1) % vertex_count] = corner;
+  }
+  std::vector<Eigen::Vector2d> restored;
+  for (size_t v = 0; v < vertex_count; ++v) {
+    if (!removed[v]) restored.push_back(vertices[v]);
+  }
+  if (closed && !restored.empty()) restored.push_back(restored.front());
+  return restored;
+}
+
+// Thinning bends the last pixels of a thick line towards a corner of its
+// end: an end segment shorter than the line width that turns away from a
+// much longer one is that hook, not part of the drawing.
+void trimEndHooks(std::vector<Eigen::Vector2d>& path, double line_width_px) {
+  if (path.size() < 3 || (path.front() - path.back()).norm() == 0) return;
+  auto hook = [&](const Eigen::Vector2d& end, const Eigen::Vector2d& joint, const Eigen::Vector2d& next) {
+    const Eigen::Vector2d tip = end - joint, line = joint - next;
+    if (tip.norm() > line_width_px || line.norm() < 3 * tip.norm()) return false;
+    return tip.normalized().dot(line.normalized()) < std::cos(25.0 * M_PI / 180.0);
+  };
+  if (hook(path[0], path[1], path[2])) path.erase(path.begin());
+  const size_t n = path.size();
+  if (n >= 3 && hook(path[n - 1], path[n - 2], path[n - 3])) path.pop_back();
+}
+
+// Shoelace area with y down: positive when the loop runs clockwise as seen.
+double clockwiseArea(const std::vector<Eigen::Vector2d>& loop) {
+  double area = 0;
+  for (size_t i = 1; i < loop.size(); ++i) {
+    area += loop[i - 1].x() * loop[i].y() - loop[i].x() * loop[i - 1].y();
+  }
+  return area / 2;
+}
+
+// The drawing conventions of the thesis's shapes for traced strokes too: a
+// closed stroke starts at its topmost, then leftmost, point and runs
+// clockwise as seen; an open one starts at its upper (then left) end.
+void orient(std::vector<Eigen::Vector2d>& stroke) {
+  auto before = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.y() < b.y() || (a.y() == b.y() && a.x() < b.x());
+  };
+  const bool closed = stroke.size() > 2 && (stroke.front() - stroke.back()).norm() == 0;
+  if (!closed) {
+    if (before(stroke.back(), stroke.front())) std::reverse(stroke.begin(), stroke.end());
+    return;
+  }
+  stroke.pop_back();
+  const size_t first = std::min_element(stroke.begin(), stroke.end(), before) - stroke.begin();
+  std::rotate(stroke.begin(), stroke.begin() + first, stroke.end());
+  stroke.push_back(stroke.front());
+  if (clockwiseArea(stroke) < 0) std::reverse(stroke.begin(), stroke.end());
+}
+
+}  // namespace
+
+RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig& config,
+                             const std::string& source_name) {
+  if (image.empty()) throw std::runtime_error(source_name + ": the image is empty (no pixels)");
+  if (config.threshold < 0 || config.threshold > 255) {
+    throw std::runtime_error(source_name + ": the threshold must be a grey level in 0..255, not " +
+                             std::to_string(config.threshold));
+  }
+  RasterStrokes result;
+  result.image_size = image.size();
+  auto start = Clock::now();
+  cv::Mat grey;
+  try {
+    grey = greyImage(image);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(source_name + ": " + e.what());
+  }
+  cv::Mat binary;
+  cv::threshold(grey, binary, config.threshold, 255, cv::THRESH_BINARY_INV);
+  if (cv::countNonZero(binary) == 0) {
+    throw std::runtime_error(source_name + ": no pixel is darker than the threshold " +
+                             std::to_string(config.threshold) + ", so there is nothing to draw");
+  }
+  double scale = 1.0;  // input pixels per processed pixel
+  if (static_cast<double>(binary.total()) > static_cast<double>(config.max_image_pixels)) {
+    scale = std::sqrt(static_cast<double>(binary.total()) / config.max_image_pixels);
+    const cv::Size reduced(std::max(1, static_cast<int>(binary.cols / scale)),
+                           std::max(1, static_cast<int>(binary.rows / scale)));
+    cv::Mat area;
+    cv::resize(binary, area, reduced, 0, 0, cv::INTER_AREA);
+    cv::threshold(area, binary, 0, 255, cv::THRESH_BINARY);
+    scale = static_cast<double>(image.cols) / reduced.width;
+  }
+  result.processed_size = binary.size();
+  cv::Mat padded;
+  cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat distance;
+  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  result.threshold_ms = millisecondsSince(start);
+
+  start = Clock::now();
+  cv::Mat skeleton;
+  cv::ximgproc::thinning(padded, skeleton, cv::ximgproc::THINNING_GUOHALL);
+  result.thinning_ms = millisecondsSince(start);
+
+  start = Clock::now();
+  // The distance to the paper at the centre line is half the width plus
+  // half a pixel.
+  std::vector<float> half_widths;
+  for (int y = 0; y < skeleton.rows; ++y) {
+    const uchar* row = skeleton.ptr<uchar>(y);
+    for (int x = 0; x < skeleton.cols; ++x) {
+      if (row[x]) half_widths.push_back(distance.at<float>(y, x));
+    }
+  }
+  double line_width_px = 1.0;
+  if (!half_widths.empty()) {
+    std::nth_element(half_widths.begin(), half_widths.begin() + half_widths.size() / 2, half_widths.end());
+    line_width_px = std::max(1.0, 2.0 * half_widths[half_widths.size() / 2] - 1.0);
+  }
+  result.line_width_px = line_width_px * scale;
+
+  std::vector<std::vector<Eigen::Vector2d>> traced = config.tracing == StrokeTracing::kSkeletonGraph
+                                                         ? traceSkeleton(skeleton, line_width_px, config)
+                                                         : traceThesisContours(skeleton);
+  for (auto& stroke : traced) {
+    if (config.tracing == StrokeTracing::kSkeletonGraph) orient(stroke);
+    std::vector<Eigen::Vector2d> simple;
+    if (config.tracing == StrokeTracing::kSkeletonGraph) {
+      const std::vector<Eigen::Vector2d> smooth = smoothAlong(stroke);
+      simple = restoreCorners(stroke, smooth, simplify(smooth, config.simplify_tolerance_px), line_width_px);
+      trimEndHooks(simple, line_width_px);
+      orient(simple);
+    } else {
+      for (size_t i : simplify(stroke, config.simplify_tolerance_px)) simple.push_back(stroke[i]);
+    }
+    // Back to the input image's pixels: drop the padding, undo the reduction.
+    for (Eigen::Vector2d& p : simple)
+      p = (p - Eigen::Vector2d::Ones() + Eigen::Vector2d::Constant(0.5)) * scale -
+          Eigen::Vector2d::Constant(0.5);
+    result.strokes_px.push_back(std::move(simple));
+  }
+  result.tracing_ms = millisecondsSince(start);
+  return result;
+}
+
+RasterStrokes extractStrokesFromFile(const std::string& path, const StrokeExtractionConfig& config) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw std::runtime_error(path + ": cannot read the image (no such file)");
+  }
+  if (std::filesystem::file_size(path, error) == 0)
+    throw std::runtime_error(path + ": the image file is empty");
+  const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (image.empty()) {
+    throw std::runtime_error(path + ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, ...)");
+  }
+  return extractStrokes(image, config, path);
+}
+
+std::vector<Stroke> pixelStrokesToSheet(const RasterStrokes& raster, double metres_per_pixel,
+                                        const Eigen::Vector2d& centre) {
+  const Eigen::Vector2d image_centre((raster.image_size.width - 1) / 2.0,
+                                     (raster.image_size.height - 1) / 2.0);
+  std::vector<Stroke> strokes;
+  for (const auto& path : raster.strokes_px) {
+    Stroke stroke;
+    for (const Eigen::Vector2d& p : path)
+      stroke.points.push_back((p - image_centre) * metres_per_pixel + centre);
+    strokes.push_back(std::move(stroke));
+  }
+  return strokes;
+}
+
+}  // namespace baxter

@@ -1,0 +1,158 @@
+#include "planning/stroke_plan.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "planning/shapes.h"
+#include "planning/stroke_order.h"
+#include "planning/svg_strokes.h"
+
+namespace baxter {
+namespace {
+
+constexpr double kMetresPerCssPixel = 0.0254 / 96.0;
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+bool startsLikeSvg(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(512, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const size_t first = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (first == std::string::npos) return false;
+  return head.compare(first, 4, "<svg") == 0 ||
+         (head.compare(first, 5, "<?xml") == 0 && head.find("<svg") != std::string::npos);
+}
+
+std::string millimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", metres * 1000.0);
+  return text;
+}
+
+std::vector<Stroke> pixelStrokes(const RasterStrokes& raster) {
+  std::vector<Stroke> strokes;
+  for (const auto& path : raster.strokes_px) strokes.push_back({path});
+  return strokes;
+}
+
+}  // namespace
+
+StrokeInputKind strokeInputKind(const std::string& input) {
+  if (isShapeSpec(input)) return StrokeInputKind::kShape;
+  const std::string lower = lowercase(input);
+  if (lower.size() > 4 && lower.compare(lower.size() - 4, 4, ".svg") == 0) return StrokeInputKind::kSvg;
+  return startsLikeSvg(input) ? StrokeInputKind::kSvg : StrokeInputKind::kImage;
+}
+
+StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config) {
+  validateTimingConfig(config.timing);
+  const bool scale_given = config.metres_per_pixel != 0.0;
+  const bool fit_given = config.fit_size.x() != 0.0 || config.fit_size.y() != 0.0;
+  if (scale_given && !(config.metres_per_pixel > 0.0)) {
+    throw std::runtime_error(input + ": the scale must be positive, not " +
+                             std::to_string(config.metres_per_pixel) + " m per pixel");
+  }
+  if (fit_given && !(config.fit_size.x() > 0.0)) {
+    throw std::runtime_error(input + ": the width to fit must be positive, not " +
+                             millimetres(config.fit_size.x()) + " mm");
+  }
+  if (scale_given && fit_given) {
+    throw std::runtime_error(input + ": give either a scale or a size to fit, not both");
+  }
+
+  StrokePlan plan;
+  plan.kind = strokeInputKind(input);
+  std::vector<Stroke> strokes;
+  switch (plan.kind) {
+    case StrokeInputKind::kShape:
+      if (scale_given || fit_given) {
+        throw std::runtime_error(input + ": a shape's size is part of its name (e.g. shape:circle:100), " +
+                                 "not a scale or a size to fit");
+      }
+      strokes = shapeFromSpec(input, config.centre);
+      break;
+    case StrokeInputKind::kImage: {
+      plan.raster = extractStrokesFromFile(input, config.extraction);
+      if (plan.raster.strokes_px.empty()) {
+        throw std::runtime_error(input + ": nothing left to draw after thinning (only specks)");
+      }
+      if (plan.raster.downscaled()) {
+        plan.notes.push_back(input + ": the image of " + std::to_string(plan.raster.image_size.width) + "x" +
+                             std::to_string(plan.raster.image_size.height) + " px was reduced to " +
+                             std::to_string(plan.raster.processed_size.width) + "x" +
+                             std::to_string(plan.raster.processed_size.height) + " px before thinning");
+      }
+      if (scale_given) {
+        strokes = pixelStrokesToSheet(plan.raster, config.metres_per_pixel, config.centre);
+      } else {
+        strokes = fitStrokes(pixelStrokes(plan.raster), fit_given ? config.fit_size : config.default_fit_size,
+                             config.centre);
+      }
+      break;
+    }
+    case StrokeInputKind::kSvg: {
+      // The flattening tolerance holds on the sheet: a first, coarse pass
+      // finds the scale.
+      const SvgStrokes probe = loadSvgStrokes(input, 1e-4);
+      double scale = 1.0;  // sheet metres per document metre
+      if (scale_given) scale = config.metres_per_pixel / kMetresPerCssPixel;
+      if (fit_given) {
+        const Eigen::Vector2d size = strokeBounds(probe.strokes).size();
+        scale = size.x() > 0 ? config.fit_size.x() / size.x() : 1.0;
+        if (config.fit_size.y() > 0 && size.y() > 0) scale = std::min(scale, config.fit_size.y() / size.y());
+        if (size.x() <= 0 && size.y() > 0) scale = config.fit_size.x() / size.y();
+      }
+      const SvgStrokes svg = loadSvgStrokes(input, config.svg_tolerance / scale);
+      if (svg.skipped_text_elements > 0) {
+        plan.notes.push_back(input + ": " + std::to_string(svg.skipped_text_elements) +
+                             " text element(s) not drawn (convert text to paths to draw it)");
+      }
+      if (fit_given) {
+        strokes = fitStrokes(svg.strokes, config.fit_size, config.centre);
+      } else {
+        const bool page_known = svg.page_size.x() > 0 && svg.page_size.y() > 0;
+        const Eigen::Vector2d page_centre = page_known ? Eigen::Vector2d(svg.page_origin + svg.page_size / 2)
+                                                       : strokeBounds(svg.strokes).centre();
+        strokes = scaleAndMoveStrokes(svg.strokes, scale, config.centre - scale * page_centre);
+      }
+      break;
+    }
+  }
+
+  const bool reorder =
+      config.ordering == StrokeOrdering::kShortestTravel ||
+      (config.ordering == StrokeOrdering::kAutomatic && plan.kind != StrokeInputKind::kShape);
+  plan.pen_up_travel_as_given = penUpTravel(strokes);
+  if (reorder) {
+    plan.strokes = orderStrokes(strokes).strokes;
+    plan.reordered = true;
+  } else {
+    plan.strokes = strokes;
+  }
+  plan.pen_up_travel = penUpTravel(plan.strokes);
+
+  // The pen must stay clear of the dots the camera finds the sheet by.
+  const StrokeBounds bounds = strokeBounds(plan.strokes);
+  const Eigen::Vector2d clear(config.sheet.dot_spacing_x / 2 - config.sheet.dot_diameter,
+                              config.sheet.dot_spacing_y / 2 - config.sheet.dot_diameter);
+  if ((bounds.min.array() < -clear.array()).any() || (bounds.max.array() > clear.array()).any()) {
+    plan.notes.push_back(input + ": the drawing (" + millimetres(bounds.size().x()) + " x " +
+                         millimetres(bounds.size().y()) + " mm) reaches beyond the zone clear of the dots (" +
+                         millimetres(2 * clear.x()) + " x " + millimetres(2 * clear.y()) +
+                         " mm around the centre); a smaller size would keep the dots clean");
+  }
+
+  plan.trajectory = timeStrokes(plan.strokes, config.timing);
+  plan.figures = measureTrajectory(plan.trajectory);
+  return plan;
+}
+
+}  // namespace baxter

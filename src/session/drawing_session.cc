@@ -1,0 +1,259 @@
+#include "session/drawing_session.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "control/joint_move.h"
+#include "vision/pose_solver.h"
+
+namespace baxter {
+
+namespace {
+
+// The pen tip target of a sample, with the pen perpendicular to the sheet.
+PoseTarget penPose(const PenSample& sample, const Eigen::Isometry3d& rMo) {
+  PoseTarget target;
+  target.pose = rMo;
+  target.pose.translation() = rMo * sample.position;
+  target.free_rotation_about_z = true;
+  return target;
+}
+
+// The backend stopped the robot: the session ends where it is.
+struct RobotFault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace
+
+void DrawingSession::readChecked(RobotState& state) {
+  robot_.read(state);
+  if (state.fault) throw RobotFault(robot_.faultMessage());
+}
+
+void DrawingSession::waitChecked() {
+  robot_.waitForNextTick();
+  RobotState state;
+  readChecked(state);
+}
+
+DrawingSession::DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
+                               const SimulationTruth* truth)
+    : robot_(robot),
+      model_(model),
+      config_(std::move(config)),
+      truth_(truth),
+      pen_chain_(model.armChain("base", "right_pen_tip")),
+      camera_chain_(model.armChain("base", "left_hand_camera")) {}
+
+void DrawingSession::hold(double seconds) {
+  RobotState state;
+  readChecked(state);
+  const JointVector right = state.right.position;
+  const int ticks = static_cast<int>(seconds / robot_.controlPeriod());
+  for (int t = 0; t < ticks; ++t) {
+    robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
+    robot_.write(ArmSide::kRight, {CommandMode::kPosition, right});
+    waitChecked();
+  }
+}
+
+void DrawingSession::moveRightArmTo(const JointVector& target,
+                                    const std::function<void(const SessionProgress&)>& progress,
+                                    const std::string& phase) {
+  JointMove move;
+  move.seconds = 1.0;
+  move.joint_speed = config_.move_joint_speed;
+  move.left_hold = config_.initial_pose.left;
+  move.each_tick = [&](int t, int ticks) {
+    RobotState now;
+    readChecked(now);
+    if (progress && t % 250 == 0) progress({phase, static_cast<double>(t) / ticks, robot_.time()});
+  };
+  moveRightArm(robot_, target, move);
+  hold(config_.settle_time);
+}
+
+std::string DrawingSession::checkReach(const PenTrajectory& trajectory, const Eigen::Isometry3d& rMo) const {
+  JointVector q = config_.initial_pose.right;
+  for (size_t i = 0; i < trajectory.samples.size(); i += 5) {
+    const PenSample& sample = trajectory.samples[i];
+    PoseTarget target = penPose(sample, rMo);
+    target.position_tolerance = config_.reach_tolerance / 10;
+    const PoseSolution solution = solvePose(pen_chain_, target, q);
+    if (!solution.converged && solution.position_error > config_.reach_tolerance) {
+      std::ostringstream message;
+      message.precision(0);
+      message << std::fixed;
+      message << "the drawing is out of the right arm's reach";
+      if (sample.stroke >= 0) message << " at stroke " << sample.stroke + 1;
+      message << " (sheet point x " << sample.position.x() * 1000 << " mm, y " << sample.position.y() * 1000
+              << " mm, " << -sample.position.z() * 1000 << " mm above the paper; the pen tip stays "
+              << solution.position_error * 1000 << " mm short)";
+      return message.str();
+    }
+    q = solution.q;
+  }
+  return {};
+}
+
+void DrawingSession::penUpAndStop(const Eigen::Isometry3d& rMo) {
+  RobotState state;
+  readChecked(state);
+  PoseTarget up;
+  up.pose = rMo;
+  up.pose.translation() = pen_chain_.tipPose(state.right.position).translation() - 0.05 * rMo.linear().col(2);
+  up.free_rotation_about_z = true;
+  const PoseSolution solution = solvePose(pen_chain_, up, state.right.position);
+  moveRightArmTo(solution.converged ? solution.q : state.right.position, {}, "safe stop");
+}
+
+SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingController& controller,
+                                  const std::function<void(const SessionProgress&)>& progress) {
+  SessionResult result;
+  const double start_time = robot_.time();
+  if (trajectory.samples.empty()) throw std::runtime_error("the pen trajectory is empty: nothing to draw");
+  double drawing_start = start_time;
+  bool drawing = false;
+  try {
+    // 1. The initial pose.
+    moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
+    // 2-3. The sheet from the hand camera.
+    if (progress) progress({"sheet estimation", 0.0, robot_.time()});
+    try {
+      result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+    } catch (const std::runtime_error&) {
+      RobotState state;
+      readChecked(state);  // a stopped robot explains a missing picture best
+      throw;
+    }
+    result.camera_before = result.sheet.last_frame;
+    const Eigen::Isometry3d rMo = result.sheet.rMo;
+    // 4. Every point within reach, before any motion.
+    const std::string unreachable = checkReach(trajectory, rMo);
+    if (!unreachable.empty()) throw std::runtime_error(unreachable);
+
+    // 5. Above the first point, then the strokes.
+    const PoseSolution first =
+        solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
+    moveRightArmTo(first.q, progress, "approach");
+    RobotState state;
+    readChecked(state);
+    controller.reset(state);
+    ControlInput input;
+    ControlOutput output;
+    input.rMo = rMo;
+    input.period = robot_.controlPeriod();
+    result.log.reserve(trajectory.samples.size());
+    drawing_start = robot_.time();
+    drawing = true;
+    const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
+    result.completed = true;
+    for (size_t i = 0; i < trajectory.samples.size(); ++i) {
+      const PenSample& sample = trajectory.samples[i];
+      readChecked(input.state);
+      input.target = toRobotFrame(sample, rMo);
+      controller.update(input, output);
+      if (output.status != ControlStatus::kOk) {
+        result.completed = false;
+        std::ostringstream reason;
+        reason << "the " << controller.name() << " controller stopped the drawing at "
+               << robot_.time() - drawing_start << " s: " << statusName(output.status);
+        result.stop_reason = reason.str();
+        break;
+      }
+      robot_.write(ArmSide::kRight, output.command);
+      robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
+      robot_.waitForNextTick();
+
+      SessionTick tick;
+      tick.time = input.state.time;
+      tick.q = input.state.right.position;
+      tick.dq = input.state.right.velocity;
+      tick.effort = input.state.right.effort;
+      tick.q_desired = output.desired_position;
+      tick.commanded_torque = output.commanded_torque;
+      tick.pen_position = input.state.endpoint.pose.translation();
+      tick.pen_reference = input.target.position;
+      tick.force_in_sheet = output.force_in_sheet;
+      tick.normal_force = output.normal_force;
+      tick.height_offset = output.height_offset;
+      tick.drawing = sample.drawing;
+      tick.stroke = sample.stroke;
+      tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
+      tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_force_min / 2;
+      result.log.push_back(tick);
+      if (progress && i % report_every == 0) {
+        progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
+      }
+    }
+    result.drawing_time_s = robot_.time() - drawing_start;
+    drawing = false;
+    if (!result.completed) penUpAndStop(rMo);
+
+    // 6. Back to the initial pose, and the picture of the drawing.
+    moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
+    if (!robot_.grabLeftHandImage(result.camera_after)) {
+      readChecked(state);
+      throw std::runtime_error("the hand camera gave no picture of the finished drawing");
+    }
+  } catch (const RobotFault& fault) {
+    // The backend has already stopped the robot; keep what was measured.
+    if (drawing) result.drawing_time_s = robot_.time() - drawing_start;
+    result.completed = false;
+    result.robot_fault = true;
+    result.stop_reason = std::string("the robot was stopped: ") + fault.what();
+    result.session_time_s = robot_.time() - start_time;
+    return result;
+  }
+  result.session_time_s = robot_.time() - start_time;
+
+  // 7. Expected, planned and drawn pictures, compared.
+  evaluate(result, trajectory, config_);
+  if (progress) progress({"done", 1.0, robot_.time()});
+  return result;
+}
+
+void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajectory,
+                              const SessionConfig& config) {
+  // Expected (the reference), planned (the measured pen tip while drawing,
+  // eq. 28) and drawn (the camera) pictures.
+  const Eigen::Isometry3d oMr = result.sheet.rMo.inverse();
+  result.expected_paths.clear();
+  result.planned_paths.clear();
+  int stroke = -2;
+  for (const PenSample& sample : trajectory.samples) {
+    if (!sample.drawing) {
+      stroke = -2;
+      continue;
+    }
+    if (sample.stroke != stroke) result.expected_paths.emplace_back();
+    stroke = sample.stroke;
+    result.expected_paths.back().push_back(sample.position.head<2>());
+  }
+  stroke = -2;
+  for (const SessionTick& tick : result.log) {
+    if (!tick.drawing) {
+      stroke = -2;
+      continue;
+    }
+    if (tick.stroke != stroke) result.planned_paths.emplace_back();
+    stroke = tick.stroke;
+    result.planned_paths.back().push_back((oMr * tick.pen_position).head<2>());
+  }
+  const FrontView& view = config.front_view;
+  result.expected = pathImage(result.expected_paths, view, config.expected_stroke_width);
+  result.planned = pathImage(result.planned_paths, view, config.expected_stroke_width);
+  result.expected_vs_planned = compareDrawings(result.expected, result.planned, view);
+  if (result.camera_after.image.empty()) return;
+  // The final picture's dots: the sheet has not moved since the estimate.
+  DotTracker tracker(config.sheet_estimation.dots);
+  const std::array<Eigen::Vector2d, 4> dots =
+      tracker.process(result.camera_after.image) == 4 ? tracker.dots() : result.sheet.dot_pixels;
+  result.drawn_front_view = warpToFrontView(result.camera_after.image, dots, view);
+  result.drawn = drawnImage(result.drawn_front_view, view, config.ink_threshold);
+  result.expected_vs_drawn = compareDrawings(result.expected, result.drawn, view);
+}
+
+}  // namespace baxter

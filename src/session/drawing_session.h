@@ -1,0 +1,119 @@
+// One drawing from start to finish, the thesis's Algorithm 5, on any
+// backend: the initial pose, the sheet from the hand camera, a reach check
+// before any motion, each stroke drawn by a controller, back to the initial
+// pose, the final picture, and the expected, planned and drawn pictures
+// compared.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "backend/robot_backend.h"
+#include "backend/simulation_truth.h"
+#include "control/drawing_controller.h"
+#include "evaluation/drawing_evaluation.h"
+#include "model/joint_poses.h"
+#include "model/robot_model.h"
+#include "planning/pen_trajectory.h"
+#include "vision/sheet_estimation.h"
+
+namespace baxter {
+
+struct SessionConfig {
+  BothArms initial_pose;  // where the arms start and end (drawing_ready)
+  SheetConfig sheet;      // the sheet's layout (dots) as the robot knows it
+  SheetEstimationConfig sheet_estimation;
+  FrontView front_view;
+  double expected_stroke_width = 0.002;  // m, of the expected and planned pictures
+  int ink_threshold = 150;               // grey level below which the front view is ink
+  double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
+  double settle_time = 0.5;              // s, held after each move
+  double contact_force_min = 3.5;        // N, the band the force is judged against
+  double contact_force_max = 5.0;        // N
+  double reach_tolerance = 0.001;        // m, an IK solution must come this close
+};
+
+// One control tick as the logs keep it.
+struct SessionTick {
+  double time = 0.0;
+  JointVector q = JointVector::Zero(), q_desired = JointVector::Zero(), dq = JointVector::Zero();
+  JointVector effort = JointVector::Zero(), commanded_torque = JointVector::Zero();
+  Eigen::Vector3d pen_position = Eigen::Vector3d::Zero();    // m, robot base frame, measured
+  Eigen::Vector3d pen_reference = Eigen::Vector3d::Zero();   // m, robot base frame
+  Eigen::Vector3d force_in_sheet = Eigen::Vector3d::Zero();  // N
+  double normal_force = 0.0;                                 // N, the controller's pressing force estimate
+  double true_force = 0.0;     // N, from the simulation's truth (0 on the robot)
+  double height_offset = 0.0;  // m
+  bool drawing = false;
+  bool contact = false;
+  int stroke = -1;
+};
+
+// What a session reports on its way (phase, fraction done, robot time).
+struct SessionProgress {
+  std::string phase;
+  double fraction = 0.0;
+  double time = 0.0;
+};
+
+struct SessionResult {
+  bool completed = false;  // false: stopped early, see stop_reason
+  std::string stop_reason;
+  // The backend stopped the robot (RobotState::fault): the session ended
+  // where it was, without the final picture and its evaluation.
+  bool robot_fault = false;
+  SheetEstimate sheet;
+  CameraFrame camera_before;
+  CameraFrame camera_after;
+  std::vector<SessionTick> log;
+  SheetPolylines expected_paths;  // sheet frame, m
+  SheetPolylines planned_paths;
+  DrawingImage expected, planned, drawn;
+  cv::Mat drawn_front_view;
+  DrawingComparison expected_vs_planned;
+  DrawingComparison expected_vs_drawn;
+  double drawing_time_s = 0.0;  // robot time spent following the trajectory
+  double session_time_s = 0.0;  // robot time of the whole session
+};
+
+class DrawingSession {
+ public:
+  // truth may be null (a real robot); the session then measures nothing it
+  // cannot.
+  DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
+                 const SimulationTruth* truth = nullptr);
+
+  // Runs the whole drawing. Throws std::runtime_error before any motion when
+  // the dots are not found or a part of the drawing is out of reach; a
+  // controller's safe stop ends the drawing early (completed = false).
+  SessionResult run(const PenTrajectory& trajectory, DrawingController& controller,
+                    const std::function<void(const SessionProgress&)>& progress = {});
+
+  // Step 7 alone: the expected, planned (from the log) and drawn (from
+  // camera_after) pictures of a result and their comparisons. run() calls
+  // it; a report rebuilt from a recording calls it again.
+  static void evaluate(SessionResult& result, const PenTrajectory& trajectory, const SessionConfig& config);
+
+  // The first sample of the trajectory that the right arm cannot reach with
+  // the pen perpendicular to the sheet, as a message; empty when all can.
+  std::string checkReach(const PenTrajectory& trajectory, const Eigen::Isometry3d& rMo) const;
+
+ private:
+  void moveRightArmTo(const JointVector& target, const std::function<void(const SessionProgress&)>& progress,
+                      const std::string& phase);
+  void hold(double seconds);
+  void penUpAndStop(const Eigen::Isometry3d& rMo);
+  // Reads the state; throws RobotFault when the backend has stopped the robot.
+  void readChecked(RobotState& state);
+  void waitChecked();
+
+  RobotBackend& robot_;
+  const RobotModel& model_;
+  SessionConfig config_;
+  const SimulationTruth* truth_;
+  ArmChain pen_chain_;
+  ArmChain camera_chain_;
+};
+
+}  // namespace baxter
