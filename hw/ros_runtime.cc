@@ -18,14 +18,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/interrupt.h"
+
 namespace baxter {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
 std::string g_master;
-
-extern "C" void onStopSignal(int) { g_stop = true; }
 
 bool onLoopback(const std::string& uri) {
   return uri.find("://127.") != std::string::npos || uri.find("://localhost") != std::string::npos;
@@ -54,12 +53,12 @@ std::string startRos(const std::string& node_name, const std::string& master_uri
   std::uint32_t options = ros::init_options::NoSigintHandler | ros::init_options::NoRosout;
   if (anonymous) options |= ros::init_options::AnonymousName;
   ros::init(remappings, node_name, options);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
+  // The project's one stop request, which the session watches too.
+  installInterruptHandlers();
   ros::master::setRetryTimeout(ros::WallDuration(0.5));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!ros::master::check()) {
-    if (std::chrono::steady_clock::now() > deadline || g_stop) {
+    if (std::chrono::steady_clock::now() > deadline || interruptRequested()) {
       throw std::runtime_error("no ROS master answers at " + master +
                                " (set ROS_MASTER_URI to the robot's master, or start one: rosmaster --core)");
     }
@@ -77,7 +76,7 @@ bool requestRealtimeScheduling(int priority) {
   return pthread_setschedparam(pthread_self(), SCHED_RR, &parameters) == 0;
 }
 
-bool stopRequested() { return g_stop; }
+bool stopRequested() { return interruptRequested(); }
 
 int freeLoopbackPort() {
   const int s = socket(AF_INET, SOCK_STREAM, 0);

@@ -171,10 +171,7 @@ class ControlRig {
     moveRightArm(twin_, solution.q, seconds);
     holdFor(twin_, 0.3);
     twin_.read(state);
-    if (config_.type == ControllerType::kPosition) {
-      twin_.setPositionSpeedRatio(ArmSide::kRight, config_.position.speed_ratio);
-    }
-    controller_->reset(state);
+    controller_->start(twin_, state);
   }
 
   // Runs the controller along the samples (believed sheet frame), one tick

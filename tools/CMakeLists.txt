@@ -4,6 +4,25 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
   message(FATAL_ERROR "CLI11 (Debian package libcli11-dev) is needed for the command-line programs")
 endif()
 
+# The commands (run, report, compare, play) and the one file that knows
+# which backends were built (backends.cc), shared by baxter-draw and the
+# bench. baxter-draw is built in every configuration: with neither backend
+# it still plans strokes and says which backend a command would need.
+add_library(baxter_commands STATIC backends.cc draw_run.cc draw_play.cc)
+target_include_directories(baxter_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(baxter_commands PUBLIC baxter_core)
+if(BAXTER_WITH_MUJOCO)
+  target_link_libraries(baxter_commands PUBLIC baxter_sim)
+  target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_MUJOCO)
+endif()
+if(BAXTER_WITH_ROS)
+  target_link_libraries(baxter_commands PUBLIC baxter_hw)
+  target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_ROS)
+endif()
+
+add_executable(baxter-draw baxter_draw.cc)
+target_link_libraries(baxter-draw PRIVATE baxter_commands)
+
 if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-mjcf baxter_mjcf.cc)
   target_link_libraries(baxter-mjcf PRIVATE baxter_sim)
@@ -11,18 +30,8 @@ if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-pose-finder baxter_pose_finder.cc)
   target_link_libraries(baxter-pose-finder PRIVATE baxter_core)
 
-  add_executable(baxter-draw baxter_draw.cc draw_run.cc draw_play.cc)
-  target_link_libraries(baxter-draw PRIVATE baxter_sim)
-
-  add_executable(baxter-bench baxter_bench.cc draw_run.cc)
-  target_link_libraries(baxter-bench PRIVATE baxter_sim nlohmann_json::nlohmann_json)
-  # With the ROS backend: `run --backend ros`, `report BAG`, the ROS round trip.
-  if(BAXTER_WITH_ROS)
-    foreach(program baxter-draw baxter-bench)
-      target_link_libraries(${program} PRIVATE baxter_hw)
-      target_compile_definitions(${program} PRIVATE BAXTER_HAVE_ROS)
-    endforeach()
-  endif()
+  add_executable(baxter-bench baxter_bench.cc)
+  target_link_libraries(baxter-bench PRIVATE baxter_commands nlohmann_json::nlohmann_json)
 
   # The generated models, for MuJoCo's viewer and for inspection; rebuilt
   # whenever the URDF, the poses or the generator change.

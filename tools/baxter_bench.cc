@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 #include <filesystem>
+#include "backends.h"
 #include "draw_run.h"
 #include "model/model_files.h"
 #include "mujoco_twin.h"
@@ -19,9 +20,6 @@
 #include "vision/dot_tracker.h"
 #include "vision/pose_solver.h"
 #include "vision/sheet_pose.h"
-#ifdef BAXTER_HAVE_ROS
-#include "ros_bench.h"
-#endif
 
 namespace {
 
@@ -268,9 +266,7 @@ int main(int argc, char** argv) {
   bool ros_echo = false;
   app.add_flag("--ros-echo", ros_echo, "(internal) the echo node of the ROS round trip")->group("");
   CLI11_PARSE(app, argc, argv);
-#ifdef BAXTER_HAVE_ROS
-  if (ros_echo) return baxter::runRosEcho();
-#endif
+  if (ros_echo) return baxter::runBackendEcho();
   try {
     nlohmann::json figures = measureStrokeExtraction(7);
     baxter::TwinScene scene;
@@ -304,19 +300,12 @@ int main(int argc, char** argv) {
       figures["smiley_wall_s"] = secondsSince(start);
       std::filesystem::remove_all(run.out_dir);
     }
-#ifdef BAXTER_HAVE_ROS
     {
       // Joint state out, joint command back, through ROS on loopback, at the
       // control rate (another process answers, as the robot would).
       const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-      const baxter::RosRoundTrip trip = baxter::measureRosRoundTrip(self, "--ros-echo", 2500, 500.0);
-      figures["ros_roundtrip_ms"] = trip.median_ms;
-      figures["ros_roundtrip_p99_ms"] = trip.p99_ms;
-      figures["ros_roundtrip_max_ms"] = trip.max_ms;
-      figures["ros_roundtrip_answered"] = trip.sent ? static_cast<double>(trip.received) / trip.sent : 0.0;
-      figures["ros_master"] = trip.private_master ? "private rosmaster on loopback" : trip.master;
+      figures.update(baxter::measureBackendRoundTrip(self, "--ros-echo"));
     }
-#endif
     if (json) {
       std::cout << figures.dump() << "\n";
     } else {

@@ -11,40 +11,18 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include "backends.h"
 #include "draw_play.h"
 #include "draw_run.h"
+#include "io/interrupt.h"
+#include "session/drawing_run.h"
 
 #include "io/text_file.h"
 #include "planning/shapes.h"
 #include "planning/stroke_files.h"
 #include "planning/stroke_plan.h"
-#include "twin_scene.h"
 
 namespace {
-
-void writePng(const std::string& path, const cv::Mat& image) {
-  const std::string partial = path + ".partial.png";
-  if (!cv::imwrite(partial, image)) throw std::runtime_error(path + ": cannot write the picture");
-  std::filesystem::rename(partial, path);
-}
-
-int runCamera(const std::string& out_dir, const std::string& pose) {
-  const auto start = std::chrono::steady_clock::now();
-  std::error_code error;
-  std::filesystem::create_directories(out_dir, error);
-  if (error)
-    throw std::runtime_error(out_dir + ": cannot create the output folder (" + error.message() + ")");
-  baxter::TwinScene scene;
-  scene.resetToPose(pose);
-  const std::string camera_path = out_dir + "/left_hand_camera.png";
-  const std::string overview_path = out_dir + "/overview.png";
-  writePng(camera_path, scene.renderLeftHandCamera());
-  writePng(overview_path, scene.renderOverview(960, 720));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "pose " << pose << ": left hand camera picture " << camera_path << ", overview "
-            << overview_path << " (" << seconds << " s)\n";
-  return 0;
-}
 
 // The strokes command's options as typed, millimetres and mm/s.
 struct StrokesOptions {
@@ -138,6 +116,8 @@ int runStrokes(const StrokesOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all, so that a stop asked for at any time is seen.
+  baxter::installInterruptHandlers();
   CLI::App app{"baxter-draw: Baxter drawing with a pen, in the twin or on the robot"};
   app.require_subcommand(1);
   CLI::App* camera = app.add_subcommand("camera", "Render the left hand camera's picture of the scene");
@@ -207,7 +187,8 @@ int main(int argc, char** argv) {
       "Draw a scenario (the thesis's Algorithm 5) and write expected.png, planned.png, drawn.png, the\n"
       "camera pictures, strokes.svg, log.csv, plots, metrics.json, scenario.yaml (the effective\n"
       "scenario) and report.html into the output folder. Exit status 0 when the drawing is done and\n"
-      "meets the scenario's bounds, 2 when a bound is missed, 1 on an error.");
+      "meets the scenario's bounds, 2 when a bound is missed or the drawing cannot be judged, 1 on an\n"
+      "error or an early stop, 130/143 when interrupted (Ctrl-C/SIGTERM; the folder is kept, marked).");
   run->add_option("SCENARIO", ro.scenario_path, "scenario file (YAML)")->required();
   run->add_option("--out", ro.out_dir, "output folder (default out/NAME)");
   auto* seed_option = run->add_option("--seed", seed, "seed of the run, instead of the scenario's");
@@ -277,35 +258,29 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (camera->parsed()) return runCamera(out_dir, pose);
+    if (camera->parsed()) {
+      baxter::renderScenePictures(out_dir, pose);
+      return 0;
+    }
     if (run->parsed()) {
       if (*seed_option) ro.seed = seed;
       if (ro.out_dir.empty()) ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
       const baxter::RunOutcome outcome = baxter::runScenario(ro);
-      const auto& m = outcome.metrics;
-      std::cout << ro.out_dir << "/report.html: ";
-      if (m["chamfer_mm"].is_number()) {
-        std::cout << "chamfer " << m["chamfer_mm"].get<double>() << " mm, coverage "
-                  << m.value("coverage", 0.0) << ", match " << m.value("match_expected_drawn", -1.0) << ", ";
-      } else {
-        std::cout << "no picture of the drawing, ";
-      }
-      std::cout << "force in band " << m.value("pen_force_in_band_fraction", 0.0) << ", "
-                << m.value("sim_time_s", 0.0) << " s robot time in " << m.value("wall_time_s", 0.0) << " s\n";
+      std::cout << baxter::outcomeLine(outcome) << "\n";
+      const nlohmann::json& m = outcome.metrics;
       if (!m.value("completed", false)) {
-        std::cerr << "baxter-draw: " << m.value("stop_reason", std::string("stopped early")) << "\n";
-        return 1;
+        std::cerr << "baxter-draw: " << m.value("stop_reason", std::string("stopped early"))
+                  << " (what was done is in " << outcome.out_dir << ")\n";
       }
       for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
-      return outcome.violations.empty() ? 0 : 2;
+      return outcome.exitStatus();
     }
     if (report->parsed()) {
       const baxter::RunOutcome outcome = baxter::reportFromBag(report_bag, report_out);
-      const auto& m = outcome.metrics;
-      std::cout << report_out << "/report.html: chamfer " << m.value("chamfer_mm", -1.0) << " mm, coverage "
-                << m.value("coverage", 0.0) << ", " << m.value("sim_time_s", 0.0) << " s robot time"
-                << (m.value("completed", false) ? "" : " (the drawing stopped early)") << "\n";
-      return 0;
+      std::cout << baxter::outcomeLine(outcome)
+                << (outcome.metrics.value("completed", false) ? "" : " (the drawing stopped early)") << "\n";
+      for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
+      return outcome.metrics.value("completed", false) ? (outcome.violations.empty() ? 0 : 2) : 1;
     }
     if (compare->parsed()) {
       const std::string self = std::filesystem::canonical("/proc/self/exe").string();
@@ -324,6 +299,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::cerr << "baxter-draw: " << e.what() << "\n";
+    if (baxter::interruptRequested()) return baxter::interruptExitStatus(baxter::interruptSignal());
     return 1;
   }
   return 1;

@@ -9,56 +9,20 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+#include <algorithm>
+
+#include "backends.h"
 #include "control/controller_factory.h"
-#include "draw_run.h"
 #include "game/game_session.h"
+#include "io/result_folder.h"
 #include "io/text_file.h"
 #include "model/joint_poses.h"
-#include "model/model_files.h"
-#include "mujoco_twin.h"
 #include "report/drawing_report.h"
-#include "simulated_person.h"
-#ifdef BAXTER_HAVE_ROS
-#include <unistd.h>
-
-#include "ros_backend.h"
-#endif
 
 namespace baxter {
 
 namespace fs = std::filesystem;
-
-PlayBackend openBackend(const std::string& name, const TwinConfig& config) {
-  PlayBackend backend;
-  if (name == "sim") {
-    auto twin = std::make_unique<MujocoTwin>(config);
-    backend.twin = twin.get();
-    backend.robot = std::move(twin);
-    return backend;
-  }
-#ifdef BAXTER_HAVE_ROS
-  if (name == "ros") {
-    // A game on the robot needs the person at a terminal: to confirm the
-    // motion, to say who starts, and to tell when a move is made.
-    if (!isatty(fileno(stdin))) {
-      throw std::runtime_error(
-          "--backend ros: a game on the robot needs the person at a terminal (stdin is not one)");
-    }
-    RosBackendOptions ros_options;
-    ros_options.control_period = config.control_period;
-    std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros_options);
-    confirmMotion(*robot, "draw the board and its marks with the right arm");
-    robot->enable();
-    backend.model = &robot->model();
-    backend.robot = std::move(robot);
-    return backend;
-  }
-  (void)config;
-#endif
-  throw std::runtime_error("--backend " + name +
-                           ": this build has no ROS backend (roscpp was not found when it was configured; "
-                           "tools/install-dependencies.sh installs it, then rebuild)");
-}
 
 namespace {
 
@@ -166,16 +130,26 @@ PlayOutcome playGame(const PlayOptions& options) {
     throw std::runtime_error("--first " + options.first + ": give robot or person");
   }
   std::unique_ptr<MoveChooser> chooser =
-      makeMoveChooser(options.opponent, options.seed);  // checked before any motion
-  if (options.out_dir.empty()) throw std::runtime_error("--out: the output folder is missing");
-  const fs::path partial = startResultFolder(options.out_dir);
-  std::error_code error;
-  try {
+      makeMoveChooser(options.opponent, options.seed);            // checked before any motion
+  const std::string target = checkResultTarget(options.out_dir);  // before any motion
+  {
+    const std::vector<std::string> built = builtBackends();
+    if (options.backend == "ros" && std::count(built.begin(), built.end(), "ros") && !isatty(fileno(stdin))) {
+      // A game on the robot needs the person at a terminal: to confirm the
+      // motion, to say who starts, and to tell when a move is made.
+      throw std::runtime_error(
+          "--backend ros: a game on the robot needs the person at a terminal (stdin is not one)");
+    }
     TwinConfig twin_config;
     twin_config.seed = options.seed;
-    PlayBackend backend = openBackend(options.backend, twin_config);
-    const RobotModel model = backend.model ? *backend.model : RobotModel::fromUrdfFile(defaultUrdfPath());
-    const JointPoses poses = JointPoses::load(defaultPosesPath());
+    BackendOptions backend_options;
+    backend_options.twin = twin_config;
+    backend_options.control_period = twin_config.control_period;
+    backend_options.motion_plan = "draw the board and its marks with the right arm";
+    backend_options.quiet = options.quiet;
+    std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
+    const RobotModel& model = backend->model();
+    const JointPoses& poses = backend->poses();
 
     const GameSetup setup =
         defaultGameSetup(twin_config.scene, poses.get(twin_config.initial_pose), twin_config.control_period);
@@ -184,12 +158,12 @@ PlayOutcome playGame(const PlayOptions& options) {
     GameConfig config = setup.game;
     config.person_mark = person_mark;
 
-    std::unique_ptr<Opponent> opponent;
+    const std::string chooser_name = chooser->name();
+    std::unique_ptr<Opponent> opponent =
+        backend->simulatedPerson(config.board, std::move(chooser), options.seed * 7919 + 3);
     std::string opponent_name;
-    if (backend.twin) {
-      opponent_name = chooser->name();
-      opponent = std::make_unique<SimulatedPerson>(*backend.twin, config.board, std::move(chooser),
-                                                   SimulatedPersonConfig{}, options.seed * 7919 + 3);
+    if (opponent) {
+      opponent_name = chooser_name;
       config.first = options.first == "robot" ? Player::kRobot : Player::kPerson;
     } else {
       if (options.opponent_given)
@@ -202,7 +176,7 @@ PlayOutcome playGame(const PlayOptions& options) {
       opponent = std::move(terminal);
     }
 
-    GameSession session(*backend.robot, model, config, *controller, backend.twin);
+    GameSession session(backend->robot(), model, config, *controller, backend->truth());
     const GameResult game = session.play(*opponent, [&](const std::string& line) {
       if (!options.quiet) std::cerr << "  " << line << "\n";
     });
@@ -260,11 +234,13 @@ PlayOutcome playGame(const PlayOptions& options) {
     for (std::string line; std::getline(text, line);) rows.push_back(line);
     g["final_board"] = rows;
     g["board_coverage"] = outcome.metrics["board"]["coverage"];
-    g["robot_time_s"] = backend.robot->time();
+    g["robot_time_s"] = backend->robot().time();
     outcome.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     g["wall_time_s"] = outcome.wall_time_s;
 
+    ResultFolder folder(target);
+    const fs::path partial(folder.path());
     writePicture(partial / "board.png", game.board_front_view);
     for (const GameMove& move : game.moves) {
       writePicture(partial / pictureName(move), move.front_view);
@@ -277,11 +253,8 @@ PlayOutcome playGame(const PlayOptions& options) {
     writeTextFileAtomically((partial / "game.json").string(), g.dump(2) + "\n");
     writeTextFileAtomically((partial / "metrics.json").string(), outcome.metrics.dump(2) + "\n");
     writeTextFileAtomically((partial / "report.html").string(), reportHtml(game, g, outcome.metrics));
-    finishResultFolder(partial.string(), options.out_dir);
+    folder.finish();
     return outcome;
-  } catch (...) {
-    fs::remove_all(partial, error);
-    throw;
   }
 }
 

@@ -14,8 +14,6 @@
 
 namespace baxter {
 
-class MujocoTwin;
-
 struct PlayOptions {
   std::string first;                // "robot" or "person"; empty: the person on the twin, asked on the robot
   std::string mark = "x";           // the person's
@@ -27,15 +25,6 @@ struct PlayOptions {
   bool quiet = false;  // no progress lines
 };
 
-// The robot to play with, made in one place: the twin for "sim"; "ros" is
-// not built yet and throws the same error as run.
-struct PlayBackend {
-  std::unique_ptr<RobotBackend> robot;
-  MujocoTwin* twin = nullptr;         // the same object when it is the twin, else null
-  const RobotModel* model = nullptr;  // the robot's own model (its /robot_description) on ROS, else null
-};
-PlayBackend openBackend(const std::string& name, const TwinConfig& config);
-
 // What a game gave, for the command's last line and the tests.
 struct PlayOutcome {
   nlohmann::json game;     // game.json
@@ -43,9 +32,9 @@ struct PlayOutcome {
   double wall_time_s = 0.0;
 };
 
-// Plays one game and writes its outputs into options.out_dir (written
-// beside it, then moved into place; an earlier result kept as
-// out_dir.previous). Throws std::runtime_error with one line on an error.
+// Plays one game and writes its outputs into the result folder
+// options.out_dir (io/result_folder.h). Throws std::runtime_error with one
+// line on an error.
 PlayOutcome playGame(const PlayOptions& options);
 
 }  // namespace baxter

@@ -1,8 +1,8 @@
 #include "draw_run.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <visp3/core/vpConfig.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,72 +10,28 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <opencv2/core/version.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include "control/controller_factory.h"
-#include "model/model_files.h"
-#include "mujoco_twin.h"
-#include "report/drawing_report.h"
-#ifdef BAXTER_HAVE_ROS
-#include "ros_backend.h"
-#include "ros_recording.h"
-#endif
+#include "backends.h"
+#include "io/child_process.h"
+#include "io/interrupt.h"
+#include "io/result_folder.h"
 #include "io/text_file.h"
-#include "planning/stroke_files.h"
+#include "model/model_files.h"
+#include "report/drawing_report.h"
+#include "session/drawing_run.h"
 
 namespace baxter {
 
 namespace fs = std::filesystem;
-
-std::string strokeInput(const Scenario& s) {
-  const DrawingInput& in = s.input;
-  if (in.kind != "shape") return in.path;
-  std::ostringstream spec;
-  spec << "shape:";
-  if (in.shape == "rectangle")
-    spec << "rectangle:" << in.width_mm << "x" << in.height_mm;
-  else if (in.shape == "circle")
-    spec << "circle:" << in.diameter_mm;
-  else if (in.shape == "smiley")
-    spec << "smiley:" << in.size_mm;
-  else if (in.shape == "board")
-    spec << "board:" << in.width_mm;
-  else if (in.shape == "cross")
-    spec << "cross:" << in.diameter_mm;
-  else
-    spec << "circle-mark:" << in.diameter_mm;
-  return spec.str();
-}
-
-StrokePlanConfig strokePlanConfig(const Scenario& s) {
-  StrokePlanConfig config;
-  config.centre = Eigen::Vector2d(s.input.centre_mm[0], s.input.centre_mm[1]) / 1000.0;
-  if (s.input.kind != "shape") {
-    if (s.input.mm_per_px > 0) {
-      config.metres_per_pixel = s.input.mm_per_px / 1000.0;
-    } else {
-      config.fit_size = Eigen::Vector2d(s.input.size_mm / 1000.0, 0.0);
-    }
-  }
-  config.extraction.threshold = s.input.threshold;
-  config.ordering = s.planning.order == "keep"       ? StrokeOrdering::kAsGiven
-                    : s.planning.order == "optimise" ? StrokeOrdering::kShortestTravel
-                                                     : StrokeOrdering::kAutomatic;
-  StrokeTimingConfig& t = config.timing;
-  t.method = s.planning.timing == "thesis" ? TimingMethod::kThesisConstantSpeed : TimingMethod::kSpeedProfile;
-  t.period = s.twin.control_period;
-  t.max_drawing_speed = s.planning.max_speed;
-  t.max_acceleration = s.planning.max_acceleration;
-  t.hover_height = s.planning.hover_height;
-  t.landing_height = std::min(t.landing_height, t.hover_height);
-  t.pen_up_speed = s.planning.travel_speed;
-  config.sheet = s.twin.scene.sheet;
-  return config;
-}
+using Clock = std::chrono::steady_clock;
 
 namespace {
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // One line of progress on a terminal, redrawn in place; elsewhere a line
 // every tenth of the way.
@@ -106,202 +62,145 @@ class ProgressLine {
   int decile_ = -1;
 };
 
-void checkWritable(const std::string& directory) {
-  const fs::path target(directory);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code error;
-  fs::create_directories(parent, error);
-  const fs::path probe = parent / (".baxter-draw-probe-" + std::to_string(getpid()));
-  FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) throw std::runtime_error(directory + ": the output folder cannot be written");
-  std::fclose(f);
-  fs::remove(probe, error);
+// A number of the metrics, or nothing when it is missing or null.
+std::optional<double> metric(const nlohmann::json& m, const char* key) {
+  if (!m.contains(key) || !m[key].is_number()) return std::nullopt;
+  return m[key].get<double>();
+}
+
+std::string fixed(std::optional<double> value, int precision) {
+  if (!value) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", precision, *value);
+  return text;
+}
+
+std::string general(std::optional<double> value) {
+  if (!value) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4g", *value);
+  return text;
+}
+
+ResultState resultState(const SessionResult& session) {
+  if (session.interrupted_by != 0 || interruptRequested()) return ResultState::kInterrupted;
+  return session.completed ? ResultState::kComplete : ResultState::kStopped;
+}
+
+// The figures of the whole process up to now, in the metrics.
+void stampWallTime(nlohmann::json& metrics, double wall_time_s) {
+  metrics["wall_time_s"] = wall_time_s;
+  const double sim = metrics.value("sim_time_s", 0.0);
+  metrics["real_time_factor"] = wall_time_s > 0 ? sim / wall_time_s : 0.0;
 }
 
 }  // namespace
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// The session's settings for a scenario on a robot whose poses are known.
-SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
-  SessionConfig config;
-  config.initial_pose = poses.get(scenario.twin.initial_pose);
-  config.sheet = scenario.twin.scene.sheet;
-  config.contact_force_min = scenario.controller.velocity.contact_force_min;
-  config.contact_force_max = scenario.controller.velocity.contact_force_max;
-  return config;
+int RunOutcome::exitStatus() const {
+  if (interruptRequested()) return interruptExitStatus(interruptSignal());
+  if (metrics.value("interrupted", false)) {
+    const int signal_number = metrics.value("interrupt_signal", SIGINT);
+    return interruptExitStatus(signal_number);
+  }
+  if (!metrics.value("completed", false)) return exit_status::kError;
+  return violations.empty() ? exit_status::kPassed : exit_status::kDrawingFailed;
 }
 
-Scenario loadRunScenario(const RunOptions& options) {
+std::string outcomeLine(const RunOutcome& outcome) {
+  const nlohmann::json& m = outcome.metrics;
+  std::ostringstream line;
+  line << outcome.out_dir << "/report.html: ";
+  if (metric(m, "chamfer_mm")) {
+    line << "chamfer " << fixed(metric(m, "chamfer_mm"), 2) << " mm, coverage "
+         << fixed(metric(m, "coverage"), 3) << ", match " << general(metric(m, "match_expected_drawn"))
+         << ", ";
+  } else {
+    line << "no picture of the drawing, ";
+  }
+  line << "force in band " << fixed(metric(m, "pen_force_in_band_fraction"), 2) << ", "
+       << fixed(metric(m, "sim_time_s"), 1) << " s robot time in " << fixed(metric(m, "wall_time_s"), 1)
+       << " s";
+  return line.str();
+}
+
+RunOutcome runScenario(const RunOptions& options) {
+  const auto wall_start = Clock::now();
   Scenario scenario = loadScenario(options.scenario_path);
   if (options.seed) {
     scenario.twin.seed = static_cast<std::uint64_t>(*options.seed);
     scenario.effective["seed"] = *options.seed;
   }
-  return scenario;
-}
-
-#ifdef BAXTER_HAVE_ROS
-RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
-                    std::map<std::string, double>& phases, Clock::time_point wall_start, const fs::path& bag,
-                    std::unique_ptr<RosBaxter>& robot);
-
-RunOutcome runOnRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
-                    std::map<std::string, double>& phases, Clock::time_point wall_start) {
-  const fs::path out(options.out_dir);
-  const fs::path bag = (out.has_parent_path() ? out.parent_path() : fs::path(".")) /
-                       (out.filename().string() + ".recording-" + std::to_string(getpid()) + ".bag");
-  RosBackendOptions ros_options;
-  ros_options.master_uri = options.master_uri;
-  ros_options.dry_run = options.dry_run;
-  ros_options.control_period = scenario.twin.control_period;
-  ros_options.bag_path = bag.string();
-  const auto connect_start = Clock::now();
-  std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros_options);
-  phases["connect"] = std::chrono::duration<double>(Clock::now() - connect_start).count();
-  try {
-    return driveRos(options, scenario, plan, phases, wall_start, bag, robot);
-  } catch (const std::exception& e) {
-    robot.reset();  // the robot stopped, the bag closed
-    std::error_code error;
-    if (fs::exists(bag, error))
-      throw std::runtime_error(std::string(e.what()) + " (the recording is in " + bag.string() + ")");
-    throw;
-  }
-}
-
-RunOutcome driveRos(const RunOptions& options, Scenario& scenario, const StrokePlan& plan,
-                    std::map<std::string, double>& phases, Clock::time_point wall_start, const fs::path& bag,
-                    std::unique_ptr<RosBaxter>& robot) {
-  if (!options.quiet) {
-    std::cerr << "baxter-draw: connected to " << robot->description() << "; model from "
-              << robot->modelSource() << "\n";
-  }
-  if (!options.yes && !options.dry_run)
-    confirmMotion(*robot, "draw '" + scenario.name + "' with the right arm");
-  if (!options.dry_run) robot->enable();
-  const RobotModel& model = robot->model();
-  std::unique_ptr<DrawingController> controller =
-      makeController(scenario.controller, model.armChain("base", "right_pen_tip"));
-  const JointPoses poses = JointPoses::load(defaultPosesPath());
-  DrawingSession session(*robot, model, sessionConfig(scenario, poses));
-  ProgressLine progress(options.quiet);
-  const auto lap = Clock::now();
-  const SessionResult result = session.run(plan.trajectory, *controller, std::ref(progress));
-  phases["session"] = std::chrono::duration<double>(Clock::now() - lap).count();
-  robot->exitControlMode();
-  const std::string effective = effectiveScenarioText(scenario);
-  robot->recordSession(effective, plan.trajectory, result);
-
-  RunContext context;
-  context.scenario = &scenario;
-  context.effective_scenario = effective;
-  context.strokes_svg = strokesSvg(plan.strokes, scenario.twin.scene.sheet);
-  context.versions = libraryVersions();
-  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  context.extra_files["run.bag"] = bag.string();
-  RunOutcome outcome;
-  outcome.metrics = drawingMetrics(result, context);
-  outcome.violations = boundViolations(outcome.metrics, scenario);
-  const RosLoopFigures loop = robot->loopFigures();
-  outcome.metrics["backend"] = robot->description();
-  outcome.metrics["ros_ticks"] = loop.ticks;
-  outcome.metrics["ros_missed_ticks"] = loop.missed_ticks;
-  outcome.metrics["ros_max_tick_gap_ms"] = loop.max_tick_gap_ms;
-  outcome.metrics["ros_max_state_age_ms"] = loop.max_state_age_ms;
-  outcome.metrics["ros_realtime_scheduling"] = loop.realtime;
-  for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
-  robot.reset();  // closes the bag
-  writeRunOutputs(options.out_dir, result, outcome.metrics, context);
-  return outcome;
-}
-#endif
-
-}  // namespace
-
-void confirmMotion(const RobotBackend& robot, const std::string& plan) {
-  if (!isatty(fileno(stdin))) {
-    throw std::runtime_error(
-        "the robot would move, and nobody confirmed it: pass --yes, or run on a terminal to be asked");
-  }
-  std::cerr << "baxter-draw: " << robot.description() << " will move both arms to their drawing pose and "
-            << plan << ". Is the space around the robot clear? Type yes: " << std::flush;
-  std::string answer;
-  std::getline(std::cin, answer);
-  if (answer != "yes" && answer != "y") throw std::runtime_error("not confirmed: nothing moved");
-}
-
-std::map<std::string, std::string> libraryVersions() {
-  std::map<std::string, std::string> versions{
-      {"opencv", CV_VERSION},
-      {"visp", std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." +
-                   std::to_string(VISP_VERSION_PATCH)}};
-  versions["mujoco"] = mujocoVersion();
-  return versions;
-}
-
-RunOutcome runScenario(const RunOptions& options) {
-  const auto wall_start = Clock::now();
-  if (options.backend != "sim" && options.backend != "ros") {
-    throw std::runtime_error("--backend " + options.backend + ": not a backend (sim or ros)");
-  }
-#ifndef BAXTER_HAVE_ROS
-  if (options.backend == "ros") {
-    throw std::runtime_error(
-        "--backend ros: this build has no ROS backend (roscpp was not found when it was configured; "
-        "tools/install-dependencies.sh installs it, then rebuild)");
-  }
-#endif
-  Scenario scenario = loadRunScenario(options);
-  checkWritable(options.out_dir);
-  auto lap = Clock::now();
+  // The folder is checked before any work, so that nothing is lost.
+  const std::string target = checkResultTarget(options.out_dir);
   std::map<std::string, double> phases;
+  auto lap = Clock::now();
   auto mark = [&](const std::string& phase) {
-    const auto now = Clock::now();
-    phases[phase] = std::chrono::duration<double>(now - lap).count();
-    lap = now;
+    phases[phase] = secondsSince(lap);
+    lap = Clock::now();
   };
-  const StrokePlan plan = planStrokes(strokeInput(scenario), strokePlanConfig(scenario));
+  StrokePlan plan = planScenario(scenario);
   for (const std::string& note : plan.notes) std::cerr << "note: " << note << "\n";
   mark("plan_strokes");
-#ifdef BAXTER_HAVE_ROS
-  if (options.backend == "ros") return runOnRos(options, scenario, plan, phases, wall_start);
-#endif
 
-  MujocoTwin twin(scenario.twin);
-  mark("build_twin");
-  const RobotModel& model = twin.scene().robot();
-  std::unique_ptr<DrawingController> controller =
-      makeController(scenario.controller, model.armChain("base", "right_pen_tip"));
-  DrawingSession session(twin, model, sessionConfig(scenario, twin.scene().poses()), &twin);
-  ProgressLine progress(options.quiet);
-  const SessionResult result = session.run(plan.trajectory, *controller, std::ref(progress));
-  mark("session");
-
-  RunContext context;
-  context.scenario = &scenario;
-  context.effective_scenario = effectiveScenarioText(scenario);
-  context.strokes_svg = strokesSvg(plan.strokes, scenario.twin.scene.sheet);
-  context.versions = libraryVersions();
-  context.have_truth = true;
-  context.true_rMo = twin.trueSheetPose();
-  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  BackendOptions backend_options;
+  backend_options.twin = scenario.twin;
+  backend_options.control_period = scenario.twin.control_period;
+  backend_options.master_uri = options.master_uri;
+  backend_options.dry_run = options.dry_run;
+  backend_options.yes = options.yes;
+  backend_options.quiet = options.quiet;
+  backend_options.motion_plan = "draw '" + scenario.name + "' with the right arm";
+  if (options.backend == "ros") {
+    const fs::path out(target);
+    backend_options.bag_path = ((out.has_parent_path() ? out.parent_path() : fs::path(".")) /
+                                (out.filename().string() + ".recording-" + std::to_string(getpid()) + ".bag"))
+                                   .string();
+  }
   RunOutcome outcome;
-  outcome.metrics = drawingMetrics(result, context);
-  outcome.violations = boundViolations(outcome.metrics, scenario);
-  outcome.metrics["backend"] = twin.description();
+  std::map<std::string, std::string> files;
+  DrawingRunResult run;
+  try {
+    std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
+    mark(options.backend == "ros" ? "connect" : "build_twin");
+    ProgressLine progress(options.quiet);
+    DrawingRunSetup setup;
+    setup.robot = &backend->robot();
+    setup.model = &backend->model();
+    setup.poses = &backend->poses();
+    setup.truth = backend->truth();
+    setup.progress = std::ref(progress);
+    run = runDrawing(scenario, std::move(plan), setup);
+    mark("session");
+    backend->finishDrawing(run, run.metrics, files);
+  } catch (const std::exception& e) {
+    std::error_code error;
+    if (!backend_options.bag_path.empty() && fs::exists(backend_options.bag_path, error))
+      throw std::runtime_error(std::string(e.what()) + " (the recording is in " + backend_options.bag_path +
+                               ")");
+    throw;
+  }
+  // The backend is closed here (a bag is complete before it moves).
+  outcome.metrics = std::move(run.metrics);
+  outcome.violations = std::move(run.violations);
+  if (run.session.interrupted_by) outcome.metrics["interrupt_signal"] = run.session.interrupted_by;
   for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
-  writeRunOutputs(options.out_dir, result, outcome.metrics, context);
+  outcome.metrics["passed"] = run.passed();
+  if (!outcome.violations.empty()) outcome.metrics["bounds_missed"] = outcome.violations;
+  run.context.versions = libraryVersions();
+  run.context.extra_files = files;
+  outcome.metrics["versions"] = run.context.versions;
+  ResultFolder folder(target);
+  stampWallTime(outcome.metrics, secondsSince(wall_start));
+  writeRunOutputs(folder.path(), run.session, outcome.metrics, run.context);
+  folder.finish(resultState(run.session));
+  outcome.out_dir = target;
   return outcome;
 }
 
-#ifdef BAXTER_HAVE_ROS
 RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir) {
   const auto wall_start = Clock::now();
-  RecordedSession record = readSessionRecord(bag_path);
-  checkWritable(out_dir);
+  const std::string target = checkResultTarget(out_dir);
+  RecordedRun record = readRecordedRun(bag_path);
   // The scenario as it was run, from the bag.
   const fs::path scenario_file =
       fs::temp_directory_path() / ("baxter-draw-report-" + std::to_string(getpid()) + ".yaml");
@@ -321,31 +220,24 @@ RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir
   context.scenario = &scenario;
   context.effective_scenario = record.scenario_yaml;
   context.versions = libraryVersions();
-  context.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   RunOutcome outcome;
   outcome.metrics = drawingMetrics(record.result, context);
   outcome.metrics["real_time_factor"] = 1.0;  // a recording of a real-time run
-  outcome.metrics["wall_time_s"] = record.result.session_time_s;
   outcome.metrics["report_from"] = bag_path;
   nlohmann::json counts;
   for (const auto& [topic, count] : record.topic_counts) counts[topic] = count;
   outcome.metrics["recorded_messages"] = counts;
   outcome.violations = boundViolations(outcome.metrics, scenario);
-  writeRunOutputs(out_dir, record.result, outcome.metrics, context);
+  outcome.metrics["passed"] = record.result.completed && outcome.violations.empty();
+  if (!outcome.violations.empty()) outcome.metrics["bounds_missed"] = outcome.violations;
+  outcome.metrics["report_wall_time_s"] = secondsSince(wall_start);
+  outcome.metrics["wall_time_s"] = record.result.session_time_s;
+  ResultFolder folder(target);
+  writeRunOutputs(folder.path(), record.result, outcome.metrics, context);
+  folder.finish(resultState(record.result));
+  outcome.out_dir = target;
   return outcome;
 }
-#else
-RunOutcome reportFromBag(const std::string& bag_path, const std::string&) {
-  throw std::runtime_error(
-      bag_path +
-      ": this build has no ROS backend, and bags need it (roscpp and rosbag were not found when "
-      "it was configured; tools/install-dependencies.sh installs them, then rebuild)");
-}
-#endif
-
-}  // namespace baxter
-
-namespace baxter {
 
 namespace {
 
@@ -376,11 +268,14 @@ const ThesisValue kThesis[] = {
 
 struct Job {
   std::string scenario;
-  std::string name;
+  std::string name;    // the scenario's name
+  std::string folder;  // its safe folder name under runs/
   int run = 0;
+  int seed = 0;
   std::string out;
   pid_t pid = -1;
-  int status = -1;
+  ChildExit exit;
+  bool done = false;
 };
 
 struct Statistic {
@@ -410,84 +305,136 @@ struct Statistic {
   }
 };
 
+// What a run's exit status says, for the tables.
+std::string jobStatus(const Job& job) {
+  if (!job.done) return "not run";
+  if (!job.exit.started) return "could not start";
+  if (job.exit.signal) return "killed by signal " + std::to_string(job.exit.signal);
+  switch (job.exit.exit_code) {
+    case exit_status::kPassed:
+      return "passed";
+    case exit_status::kDrawingFailed:
+      return "bounds missed";
+    case 130:
+    case 143:
+      return "interrupted";
+    default:
+      return "error (exit status " + std::to_string(job.exit.exit_code) + ")";
+  }
+}
+
 }  // namespace
 
 int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jobs,
                      const std::string& out_dir, const std::string& program) {
-  std::error_code error;
-  fs::create_directories(fs::path(out_dir) / "runs", error);
-  if (error)
-    throw std::runtime_error(out_dir + ": cannot create the comparison folder (" + error.message() + ")");
   std::vector<Job> queue;
-  std::map<std::string, std::string> controller_of;
+  std::map<std::string, std::string> controller_of, folder_of;
   std::vector<std::string> names;
   for (const std::string& path : scenarios) {
     const Scenario s = loadScenario(path);  // every file checked before any run
     if (controller_of.count(s.name)) throw std::runtime_error(path + ": a second scenario named " + s.name);
+    const std::string folder = safePathComponent(s.name);
+    for (const auto& [other, other_folder] : folder_of) {
+      if (other_folder == folder)
+        throw std::runtime_error(path + ": its name '" + s.name + "' and '" + other +
+                                 "' would share the folder runs/" + folder);
+    }
     controller_of[s.name] = controllerTypeName(s.controller.type);
+    folder_of[s.name] = folder;
     names.push_back(s.name);
     for (int r = 0; r < runs; ++r) {
       Job job;
       job.scenario = path;
       job.name = s.name;
+      job.folder = folder;
       job.run = r;
-      job.out = (fs::path(out_dir) / "runs" / s.name / ("run" + std::to_string(r + 1))).string();
+      job.seed = static_cast<int>(s.twin.seed) + r;
       queue.push_back(job);
     }
   }
-  const auto start = std::chrono::steady_clock::now();
-  size_t next = 0, done = 0, failed = 0;
+  ResultFolder result(out_dir);  // refuses what is not ours before any run
+  const fs::path root(result.path());
+  for (Job& job : queue) {
+    fs::create_directories(root / "runs" / job.folder);
+    job.out = (root / "runs" / job.folder / ("run" + std::to_string(job.run + 1))).string();
+  }
+  const auto start = Clock::now();
+  size_t next = 0, finished = 0;
   std::vector<Job*> running;
-  while (done < queue.size()) {
-    while (next < queue.size() && static_cast<int>(running.size()) < jobs) {
+  auto reap = [&](pid_t pid, int status) {
+    for (size_t i = 0; i < running.size(); ++i) {
+      if (running[i]->pid != pid) continue;
+      Job& job = *running[i];
+      job.exit.started = true;
+      if (WIFEXITED(status)) job.exit.exit_code = WEXITSTATUS(status);
+      if (WIFSIGNALED(status)) job.exit.signal = WTERMSIG(status);
+      job.done = true;
+      running.erase(running.begin() + static_cast<long>(i));
+      ++finished;
+      std::fprintf(stderr, "  compare: %zu of %zu runs done (%s run %d: %s), %.0f s\n", finished,
+                   queue.size(), job.name.c_str(), job.run + 1, jobStatus(job).c_str(), secondsSince(start));
+      return;
+    }
+  };
+  bool passed_on = false;
+  for (;;) {
+    while (!interruptRequested() && next < queue.size() && static_cast<int>(running.size()) < jobs) {
       Job& job = queue[next++];
-      const int seed = static_cast<int>(loadScenario(job.scenario).twin.seed) + job.run;
-      job.pid = fork();
-      if (job.pid == 0) {
-        const std::string seed_text = std::to_string(seed);
-        const std::string log = job.out + ".log";
-        fs::create_directories(fs::path(job.out).parent_path());
-        if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-        if (FILE* f = std::freopen("/dev/null", "w", stdout)) (void)f;
-        execl(program.c_str(), program.c_str(), "run", job.scenario.c_str(), "--out", job.out.c_str(),
-              "--seed", seed_text.c_str(), "--quiet", static_cast<char*>(nullptr));
-        _exit(127);
+      ChildSpec spec;
+      spec.argv = {program,  "run", job.scenario, "--out", job.out, "--seed", std::to_string(job.seed),
+                   "--quiet"};
+      spec.stdout_path = "/dev/null";
+      spec.stderr_path = job.out + ".log";
+      spec.own_process_group = true;  // a stop reaches each run once, from here
+      spec.handles_interrupts = true;
+      job.pid = startChild(spec);
+      if (job.pid < 0) {
+        job.done = true;
+        ++finished;
+        continue;
       }
-      if (job.pid < 0) throw std::runtime_error("cannot start a run: fork failed");
       running.push_back(&job);
     }
-    int status = 0;
-    const pid_t finished = wait(&status);
-    for (size_t i = 0; i < running.size(); ++i) {
-      if (running[i]->pid != finished) continue;
-      running[i]->status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-      if (running[i]->status != 0 && running[i]->status != 2) ++failed;
-      running.erase(running.begin() + i);
-      ++done;
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "  compare: %zu of %zu runs done (%zu failed), %.0f s\n", done, queue.size(),
-                   failed, seconds);
-      break;
+    if (running.empty()) break;
+    if (interruptRequested() && !passed_on) {
+      // Every run stops too, and says so in its own folder.
+      for (Job* job : running) kill(job->pid, interruptSignal());
+      passed_on = true;
     }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid > 0) reap(pid, status);
   }
 
-  // Aggregate.
+  // Aggregate the runs that finished their drawing (passed or bounds missed).
   const char* metrics_names[] = {
       "match_expected_planned", "match_expected_drawn",       "chamfer_mm",      "coverage",
       "spurious_ink",           "pen_force_in_band_fraction", "max_pen_force_n", "drawing_time_s"};
   std::map<std::string, std::map<std::string, Statistic>> stats;
+  std::vector<const Job*> failed, missed;
   for (const Job& job : queue) {
+    const bool drew =
+        job.done && job.exit.started && job.exit.signal == 0 &&
+        (job.exit.exit_code == exit_status::kPassed || job.exit.exit_code == exit_status::kDrawingFailed);
+    if (!drew) {
+      failed.push_back(&job);
+      continue;
+    }
+    if (job.exit.exit_code == exit_status::kDrawingFailed) missed.push_back(&job);
     std::ifstream in(fs::path(job.out) / "metrics.json");
-    if (!in) continue;
     nlohmann::json m;
-    in >> m;
+    try {
+      in >> m;
+    } catch (const std::exception&) {
+      failed.push_back(&job);
+      continue;
+    }
     for (const char* key : metrics_names) {
       if (m.contains(key) && m[key].is_number()) stats[job.name][key].add(m[key].get<double>());
     }
   }
   auto drawingOf = [&](const std::string& name) {
-    const std::string controller = controller_of[name];
-    const std::string suffix = "_" + controller;
+    const std::string suffix = "_" + controller_of[name];
     return name.size() > suffix.size() &&
                    name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0
                ? name.substr(0, name.size() - suffix.size())
@@ -497,17 +444,28 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
   md << "# Controller comparison\n\n"
      << runs << " run(s) per scenario, seeds from each scenario's own. Match values "
      << "(matchShapes I1, lower is better) as the thesis's Tables 4 and 5, mean ± std; the thesis's "
-        "published "
-        "values beside them.\n\n";
+        "published values beside them.\n\n";
   md << "| drawing | controller | exp/planned | thesis exp/planned | exp/drawn | thesis exp/drawn | chamfer "
         "mm | "
         "coverage | spurious | force in band |\n|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "scenario,drawing,controller,runs";
   for (const char* key : metrics_names) csv << "," << key << "_mean," << key << "_std";
   csv << "\n";
+  auto csvField = [](const std::string& text) {
+    if (text.find_first_of(",\"\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+  };
+  auto mdField = [](const std::string& text) {
+    std::string out;
+    for (char c : text)
+      out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+    return out;
+  };
   for (const std::string& name : names) {
     const std::string drawing = drawingOf(name), controller = controller_of[name];
-    std::string thesis_planned = "", thesis_drawn = "";
+    std::string thesis_planned, thesis_drawn;
     for (const ThesisValue& t : kThesis) {
       if (drawing == t.drawing && controller == t.controller) {
         thesis_planned = t.planned;
@@ -515,39 +473,56 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
       }
     }
     auto& s = stats[name];
-    md << "| " << drawing << " | " << controller << " | " << s["match_expected_planned"].text() << " | "
-       << thesis_planned << " | " << s["match_expected_drawn"].text() << " | " << thesis_drawn << " | "
-       << s["chamfer_mm"].text() << " | " << s["coverage"].text(3) << " | " << s["spurious_ink"].text(3)
-       << " | " << s["pen_force_in_band_fraction"].text(3) << " |\n";
-    csv << name << "," << drawing << "," << controller << "," << s["chamfer_mm"].values.size();
+    md << "| " << mdField(drawing) << " | " << controller << " | " << s["match_expected_planned"].text()
+       << " | " << thesis_planned << " | " << s["match_expected_drawn"].text() << " | " << thesis_drawn
+       << " | " << s["chamfer_mm"].text() << " | " << s["coverage"].text(3) << " | "
+       << s["spurious_ink"].text(3) << " | " << s["pen_force_in_band_fraction"].text(3) << " |\n";
+    csv << csvField(name) << "," << csvField(drawing) << "," << controller << ","
+        << s["chamfer_mm"].values.size();
     for (const char* key : metrics_names) csv << "," << s[key].mean() << "," << s[key].stddev();
     csv << "\n";
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = secondsSince(start);
   md << "\n"
-     << queue.size() << " runs with " << jobs << " jobs in " << seconds << " s; " << failed
-     << " failed (their logs: runs/NAME/runN.log).\n";
+     << queue.size() << " runs with " << jobs << " jobs in " << fixed(seconds, 0) << " s; " << failed.size()
+     << " failed, " << missed.size() << " missed their bounds.\n";
+  for (const Job* job : failed) {
+    md << "- failed: " << mdField(job->name) << " run " << job->run + 1 << " (seed " << job->seed
+       << "): " << jobStatus(*job) << "; its log: runs/" << job->folder << "/run" << job->run + 1 << ".log\n";
+  }
+  for (const Job* job : missed) {
+    md << "- bounds missed: " << mdField(job->name) << " run " << job->run + 1 << " (seed " << job->seed
+       << "): runs/" << job->folder << "/run" << job->run + 1 << "/metrics.json\n";
+  }
   std::ostringstream html;
   html << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Controller comparison</title><style>"
           "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
-          "padding:4px;vertical-align:top}img{width:260px}</style></head><body><h1>Controller comparison</h1>"
-          "<p>Drawn pictures (front view, thresholded) of each run; see compare.md for the "
-          "numbers.</p><table>";
+          "padding:4px;vertical-align:top}img{width:260px}.bad{color:#b00}</style></head><body>"
+          "<h1>Controller comparison</h1><p>Drawn pictures (front view, thresholded) of each run; see "
+          "compare.md for the numbers.</p><table>";
   for (const std::string& name : names) {
-    html << "<tr><th>" << name << "</th>";
-    for (int r = 0; r < runs; ++r) {
-      const std::string run = "runs/" + name + "/run" + std::to_string(r + 1);
-      html << "<td><a href='" << run << "/report.html'><img src='" << run << "/drawn.png'></a><br>run "
-           << r + 1 << "</td>";
+    html << "<tr><th>" << htmlEscape(name) << "</th>";
+    for (const Job& job : queue) {
+      if (job.name != name) continue;
+      const std::string run = "runs/" + job.folder + "/run" + std::to_string(job.run + 1);
+      const std::string status = jobStatus(job);
+      html << "<td><a href='" << htmlEscape(run) << "/report.html'><img src='" << htmlEscape(run)
+           << "/drawn.png' alt='no picture'></a><br>run " << job.run + 1 << ": "
+           << (status == "passed" ? "" : "<span class='bad'>") << htmlEscape(status)
+           << (status == "passed" ? "" : "</span>") << "</td>";
     }
     html << "</tr>";
   }
   html << "</table></body></html>\n";
-  writeTextFileAtomically((fs::path(out_dir) / "compare.md").string(), md.str());
-  writeTextFileAtomically((fs::path(out_dir) / "compare.csv").string(), csv.str());
-  writeTextFileAtomically((fs::path(out_dir) / "compare.html").string(), html.str());
+  writeTextFileAtomically((root / "compare.md").string(), md.str());
+  writeTextFileAtomically((root / "compare.csv").string(), csv.str());
+  writeTextFileAtomically((root / "compare.html").string(), html.str());
+  const int signal_number = interruptSignal();
+  result.finish(signal_number ? ResultState::kInterrupted : ResultState::kComplete);
   std::cout << md.str();
-  return failed == 0 ? 0 : 1;
+  if (signal_number) return interruptExitStatus(signal_number);
+  if (!failed.empty()) return exit_status::kError;
+  return missed.empty() ? exit_status::kPassed : exit_status::kDrawingFailed;
 }
 
 }  // namespace baxter

@@ -96,8 +96,8 @@ struct ForceEstimateConfig {
 
 // The position-mode baseline.
 struct PositionControllerConfig {
-  // Baxter's set_speed_ratio for the drawing: the session sets it through
-  // RobotBackend::setPositionSpeedRatio before the first tick. At 1 the
+  // Baxter's set_speed_ratio for the drawing: PositionController::start
+  // sets it through RobotBackend::setPositionSpeedRatio. At 1 the
   // robot's own rate limit (ratio x 1.5 rad/s) stays above the IK's
   // 0.5 rad/s, so the IK alone shapes the motion.
   double speed_ratio = 1.0;

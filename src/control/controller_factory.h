@@ -11,9 +11,9 @@ namespace baxter {
 
 // The controller of config.type over the chain from the robot base to the
 // pen tip (RobotModel::armChain("base", "right_pen_tip")). Before its first
-// tick the session calls reset() with the measured state (pen up), and for
-// the position controller sets Baxter's speed ratio to
-// config.position.speed_ratio with RobotBackend::setPositionSpeedRatio.
+// tick the session calls start() with the backend and the measured state
+// (pen up); the position controller sets Baxter's speed ratio to
+// config.position.speed_ratio there.
 std::unique_ptr<DrawingController> makeController(const ControllerConfig& config, const ArmChain& pen_chain);
 
 }  // namespace baxter

@@ -49,7 +49,16 @@ struct ControlOutput {
 class DrawingController {
  public:
   virtual ~DrawingController() = default;
-  // Called once before the first tick, with the state at that moment.
+  // The lifecycle, as ros_control's controllers have it: start() once
+  // before the first tick with the backend and the state at that moment
+  // (the controller sets what it needs on the robot and resets its law),
+  // update() each tick, stop() once after the last tick or a safe stop.
+  virtual void start(RobotBackend& robot, const RobotState& state) {
+    (void)robot;
+    reset(state);
+  }
+  virtual void stop(RobotBackend& robot) { (void)robot; }
+  // Resets the law's state from a state (start() calls it).
   virtual void reset(const RobotState& state) = 0;
   // One control tick; never throws, never allocates.
   virtual void update(const ControlInput& input, ControlOutput& output) noexcept = 0;

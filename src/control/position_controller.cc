@@ -5,6 +5,11 @@ namespace baxter {
 PositionController::PositionController(const ArmChain& pen_chain, const ControllerConfig& config)
     : GuardedController(pen_chain, config), ik_(pen_chain, config.ik) {}
 
+void PositionController::start(RobotBackend& robot, const RobotState& state) {
+  robot.setPositionSpeedRatio(ArmSide::kRight, config().position.speed_ratio);
+  reset(state);
+}
+
 void PositionController::resetLaw(const RobotState& state) { ik_.reset(state.right.position); }
 
 ControlStatus PositionController::computeLaw(const ControlInput& input, const PenForceEstimate&,

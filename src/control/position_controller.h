@@ -1,7 +1,7 @@
 // The position-mode baseline: the IK's joint positions sent in Baxter's
-// position mode. The session sets the speed ratio of
-// PositionControllerConfig through RobotBackend::setPositionSpeedRatio
-// before the first tick. Position mode rather than raw position mode: on
+// position mode. start() sets Baxter's speed ratio to
+// PositionControllerConfig::speed_ratio through
+// RobotBackend::setPositionSpeedRatio. Position mode rather than raw position mode: on
 // the robot it keeps Baxter's collision avoidance, and its rate limit feeds
 // the joint controllers a velocity, where raw position steps every 2 ms and
 // the compliant arm lags behind them.
@@ -19,6 +19,8 @@ class PositionController : public GuardedController {
   PositionController(const ArmChain& pen_chain, const ControllerConfig& config);
   // "position", as scenarios write it.
   std::string name() const override { return "position"; }
+  // Sets the speed ratio of the configuration on the robot, then resets.
+  void start(RobotBackend& robot, const RobotState& state) override;
   // The IK that gives the desired joint positions.
   const InverseKinematics& inverseKinematics() const { return ik_; }
 

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/child_process.h"
+#include "io/interrupt.h"
 #include "io/text_file.h"
 
 namespace baxter {
@@ -62,6 +64,7 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["spurious_ink"] = drawn.spurious_ink;
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);
   m["planned_coverage"] = planned.coverage;
+  m["interrupted"] = result.interrupted_by != 0;
   if (result.camera_after.image.empty()) {
     // No picture of the drawing (the session stopped before it): nothing
     // drawn can be measured.
@@ -116,9 +119,19 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
     }
     const double value = metrics[bound.metric].get<double>();
     std::ostringstream text;
-    if (value < bound.min) text << bound.metric << " = " << value << " is below its bound " << bound.min;
-    if (value > bound.max) text << bound.metric << " = " << value << " is above its bound " << bound.max;
+    // Written so that NaN fails: a value that cannot be judged misses its bound.
+    if (!std::isfinite(value))
+      text << bound.metric << " could not be measured (" << value << ")";
+    else if (!(value >= bound.min))
+      text << bound.metric << " = " << value << " is below its bound " << bound.min;
+    else if (!(value <= bound.max))
+      text << bound.metric << " = " << value << " is above its bound " << bound.max;
     if (!text.str().empty()) violations.push_back(text.str());
+  }
+  // A drawing whose picture exists but cannot be judged is no pass either.
+  for (const char* key : {"chamfer_mm", "coverage", "spurious_ink"}) {
+    if (metrics.contains(key) && metrics[key].is_number() && !std::isfinite(metrics[key].get<double>()))
+      violations.push_back(std::string(key) + " could not be measured from the final picture");
   }
   return violations;
 }
@@ -132,6 +145,10 @@ std::string htmlEscape(const std::string& text) {
       out += "&gt;";
     else if (c == '&')
       out += "&amp;";
+    else if (c == '\'')
+      out += "&#39;";
+    else if (c == '"')
+      out += "&quot;";
     else
       out += c;
   }
@@ -221,7 +238,8 @@ std::string plotScript(double band_low, double band_high) {
   return g.str();
 }
 
-std::string reportHtml(const nlohmann::json& metrics, const RunContext& context, bool have_plots) {
+std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
+                       const std::string& plots_missing) {
   std::ostringstream h;
   const std::string name = context.scenario ? context.scenario->name : "drawing";
   h << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << htmlEscape(name) << "</title>\n"
@@ -252,13 +270,13 @@ std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
     h << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value.dump()) << "</td></tr>\n";
   }
   h << "</table>\n";
-  if (have_plots) {
+  if (plots_missing.empty()) {
     h << "<h2>Plots</h2>\n";
     for (const char* plot : {"plot_joints.png", "plot_forces.png", "plot_height.png", "plot_torques.png"}) {
       h << "<p><img src='" << plot << "'></p>\n";
     }
   } else {
-    h << "<p>No plots: gnuplot was not found.</p>\n";
+    h << "<p>No plots: " << htmlEscape(plots_missing) << ".</p>\n";
   }
   h << "<h2>Versions</h2><p>";
   for (const auto& [library, version] : metrics["versions"].items()) {
@@ -272,80 +290,58 @@ std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
 
 }  // namespace
 
-std::string startResultFolder(const std::string& directory) {
-  const fs::path target(directory);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code error;
-  fs::create_directories(parent, error);
-  const fs::path partial = parent / (target.filename().string() + ".partial-" + std::to_string(getpid()));
-  fs::remove_all(partial, error);
-  if (!fs::create_directories(partial, error) || error) {
-    throw std::runtime_error(directory + ": cannot write the results there (" + error.message() + ")");
-  }
-  return partial.string();
-}
-
-void finishResultFolder(const std::string& partial, const std::string& directory) {
-  const fs::path target(directory);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code error;
-  if (fs::exists(target)) {
-    const fs::path previous = parent / (target.filename().string() + ".previous");
-    fs::remove_all(previous, error);
-    fs::rename(target, previous, error);
-    if (error)
-      throw std::runtime_error(directory + ": cannot move the earlier results aside (" + error.message() +
-                               ")");
-  }
-  fs::rename(partial, target, error);
-  if (error)
-    throw std::runtime_error(directory + ": cannot put the results in place (" + error.message() + ")");
-}
-
-void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
+void writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
                      const RunContext& context) {
-  const fs::path partial = startResultFolder(directory);
-  std::error_code error;
-  try {
-    writePicture(partial / "expected.png", onPaper(result.expected.ink));
-    writePicture(partial / "planned.png", onPaper(result.planned.ink));
-    writePicture(partial / "drawn.png", onPaper(result.drawn.ink));
-    writePicture(partial / "drawn_front_view.png", result.drawn_front_view);
-    writePicture(partial / "camera_before.png", result.camera_before.image);
-    writePicture(partial / "camera_after.png", result.camera_after.image);
-    if (!context.strokes_svg.empty())
-      writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
-    writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
-    writeLog(partial / "log.csv", result.log, result.sheet.rMo);
-    // The plots need no more points than they have pixels across.
-    writeLog(partial / "plot_data.csv", result.log, result.sheet.rMo,
-             std::max<size_t>(1, result.log.size() / 1500));
-    const double low = metrics["pen_force_band_n"][0].get<double>(),
-                 high = metrics["pen_force_band_n"][1].get<double>();
-    writeTextFileAtomically((partial / "plots.gp").string(), plotScript(low, high));
-    bool have_plots = false;
-    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
-      const std::string command = "cd '" + partial.string() + "' && gnuplot plots.gp > gnuplot.log 2>&1";
-      have_plots = std::system(command.c_str()) == 0;
-    }
-    writeTextFileAtomically((partial / "metrics.json").string(), metrics.dump(2) + "\n");
-    writeTextFileAtomically((partial / "report.html").string(), reportHtml(metrics, context, have_plots));
-    for (const auto& [name, source] : context.extra_files) {
-      fs::rename(source, partial / name, error);
-      if (error) {  // another file system: copy, then remove
-        error.clear();
-        fs::copy_file(source, partial / name, fs::copy_options::overwrite_existing, error);
-        if (error)
-          throw std::runtime_error(source + ": cannot move it into " + directory + " (" + error.message() +
-                                   ")");
-        fs::remove(source, error);
-      }
-    }
-  } catch (...) {
-    fs::remove_all(partial, error);
-    throw;
+  const fs::path partial(folder);
+  writePicture(partial / "expected.png", onPaper(result.expected.ink));
+  writePicture(partial / "planned.png", onPaper(result.planned.ink));
+  writePicture(partial / "drawn.png", onPaper(result.drawn.ink));
+  writePicture(partial / "drawn_front_view.png", result.drawn_front_view);
+  writePicture(partial / "camera_before.png", result.camera_before.image);
+  writePicture(partial / "camera_after.png", result.camera_after.image);
+  if (!context.strokes_svg.empty())
+    writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
+  writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
+  writeLog(partial / "log.csv", result.log, result.sheet.rMo);
+  // The plots need no more points than they have pixels across.
+  writeLog(partial / "plot_data.csv", result.log, result.sheet.rMo,
+           std::max<size_t>(1, result.log.size() / 1500));
+  const double low = metrics["pen_force_band_n"][0].get<double>(),
+               high = metrics["pen_force_band_n"][1].get<double>();
+  writeTextFileAtomically((partial / "plots.gp").string(), plotScript(low, high));
+  std::string plots_missing;
+  if (interruptRequested()) {
+    plots_missing = "the run was interrupted";
+  } else {
+    // An argument vector, never a shell: the folder's name is only data.
+    ChildSpec gnuplot;
+    gnuplot.argv = {"gnuplot", "plots.gp"};
+    gnuplot.working_dir = partial.string();
+    gnuplot.stdout_path = (partial / "gnuplot.log").string();
+    gnuplot.stderr_path = "=stdout";
+    const ChildExit plotted = runChild(gnuplot);
+    if (!plotted.started)
+      plots_missing = "gnuplot was not found (Debian package gnuplot-nox)";
+    else if (!plotted.succeeded())
+      plots_missing = "gnuplot failed (" + plotted.describe() + ", see gnuplot.log)";
   }
-  finishResultFolder(partial.string(), directory);
+  if (interruptRequested()) {  // while plotting, say
+    metrics["interrupted"] = true;
+    metrics["interrupt_signal"] = interruptSignal();
+  }
+  writeTextFileAtomically((partial / "metrics.json").string(), metrics.dump(2) + "\n");
+  writeTextFileAtomically((partial / "report.html").string(), reportHtml(metrics, context, plots_missing));
+  std::error_code error;
+  for (const auto& [name, source] : context.extra_files) {
+    fs::rename(source, partial / name, error);
+    if (error) {  // another file system: copy, then remove
+      error.clear();
+      fs::copy_file(source, partial / name, fs::copy_options::overwrite_existing, error);
+      if (error)
+        throw std::runtime_error(source + ": cannot move it into " + folder + " (" + error.message() + ")");
+      fs::remove(source, error);
+    }
+  }
 }
 
 }  // namespace baxter

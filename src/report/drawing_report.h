@@ -1,6 +1,5 @@
 // What a drawing leaves behind: pictures, the log, plots, metrics.json and a
-// one-page report, written into a folder so that a half-written folder is
-// never left looking like a result.
+// one-page report, written into a result folder (io/result_folder.h).
 #pragma once
 
 #include <map>
@@ -27,29 +26,24 @@ struct RunContext {
   Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();
 };
 
-// Text made safe inside HTML.
+// Text made safe inside HTML, in text and in quoted attributes.
 std::string htmlEscape(const std::string& text);
 
 // The numbers of metrics.json.
 nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& context);
 
-// Whether every bound of the scenario holds; the failures as text.
+// The scenario's bounds that the metrics miss, as text; a metric that is
+// missing, NaN or infinite misses its bound, and a drawing whose picture
+// cannot be measured misses too.
 std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Scenario& scenario);
 
 // Writes expected.png, planned.png, drawn.png, camera_before.png,
-// camera_after.png, strokes.svg, log.csv, the plots, metrics.json,
-// scenario.yaml and report.html into directory (created, or replaced with
-// the old one kept as directory.previous). Throws naming the folder when it
+// camera_after.png, strokes.svg, log.csv, the plots (gnuplot, started
+// without a shell), metrics.json, scenario.yaml and report.html into folder
+// (an existing folder, the partial folder of a ResultFolder); a stop asked
+// for while writing is noted in metrics.json. Throws naming the file that
 // cannot be written.
-void writeRunOutputs(const std::string& directory, const SessionResult& result, const nlohmann::json& metrics,
+void writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
                      const RunContext& context);
-
-// A fresh, empty folder beside directory (directory.partial-PID) to write
-// results into; throws naming directory when it cannot be made.
-std::string startResultFolder(const std::string& directory);
-
-// Puts a complete partial folder in place as directory; an earlier result
-// is kept as directory.previous. Throws naming directory on failure.
-void finishResultFolder(const std::string& partial, const std::string& directory);
 
 }  // namespace baxter

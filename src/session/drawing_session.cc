@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "control/joint_move.h"
+#include "io/interrupt.h"
 #include "vision/pose_solver.h"
 
 namespace baxter {
@@ -25,10 +26,20 @@ struct RobotFault : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Ctrl-C or SIGTERM: the session ends where it is, as on a fault.
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(int signal_number)
+      : std::runtime_error(interruptName(signal_number)), signal(signal_number) {}
+  int signal;
+};
+
 }  // namespace
 
 void DrawingSession::readChecked(RobotState& state) {
   robot_.read(state);
+  // The backend reads first, so that over ROS its watchdog has put the arms
+  // in hold before the session learns of the request.
+  if (interruptRequested()) throw Interrupted(interruptSignal());
   if (state.fault) throw RobotFault(robot_.faultMessage());
 }
 
@@ -140,7 +151,7 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     moveRightArmTo(first.q, progress, "approach");
     RobotState state;
     readChecked(state);
-    controller.reset(state);
+    controller.start(robot_, state);
     ControlInput input;
     ControlOutput output;
     input.rMo = rMo;
@@ -190,6 +201,7 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     }
     result.drawing_time_s = robot_.time() - drawing_start;
     drawing = false;
+    controller.stop(robot_);
     if (!result.completed) penUpAndStop(rMo);
 
     // 6. Back to the initial pose, and the picture of the drawing.
@@ -204,6 +216,14 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     result.completed = false;
     result.robot_fault = true;
     result.stop_reason = std::string("the robot was stopped: ") + fault.what();
+    result.session_time_s = robot_.time() - start_time;
+    return result;
+  } catch (const Interrupted& interrupted) {
+    if (drawing) result.drawing_time_s = robot_.time() - drawing_start;
+    result.completed = false;
+    result.interrupted_by = interrupted.signal;
+    result.stop_reason = std::string("interrupted by ") + interrupted.what() + " at robot time " +
+                         std::to_string(robot_.time() - start_time) + " s";
     result.session_time_s = robot_.time() - start_time;
     return result;
   }

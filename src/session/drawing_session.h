@@ -63,6 +63,9 @@ struct SessionResult {
   // The backend stopped the robot (RobotState::fault): the session ended
   // where it was, without the final picture and its evaluation.
   bool robot_fault = false;
+  // The signal (SIGINT, SIGTERM) that stopped the session where it was, 0
+  // when none did.
+  int interrupted_by = 0;
   SheetEstimate sheet;
   CameraFrame camera_before;
   CameraFrame camera_after;

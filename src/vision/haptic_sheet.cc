@@ -67,7 +67,7 @@ TouchResult touchThreePoints(RobotBackend& robot, DrawingController& controller,
     }
     moveTo(robot, solution.q, left_hold, config.move_joint_speed);
     robot.read(state);
-    controller.reset(state);
+    controller.start(robot, state);
     ControlInput input;
     ControlOutput output;
     input.rMo = believed_rMo;

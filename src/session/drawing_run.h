@@ -1,0 +1,68 @@
+// One drawing run, whatever the backend: a scenario's strokes planned, the
+// session run on the robot (twin or real), its metrics computed and judged
+// against the scenario's bounds. run, compare, play, report and the bench
+// all come through here; only opening the backend and writing the folder
+// are the programs' own.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "backend/robot_backend.h"
+#include "backend/simulation_truth.h"
+#include "model/joint_poses.h"
+#include "model/robot_model.h"
+#include "planning/stroke_plan.h"
+#include "report/drawing_report.h"
+#include "scenario/scenario.h"
+#include "session/drawing_session.h"
+
+namespace baxter {
+
+// The stroke planner's settings for a scenario.
+StrokePlanConfig strokePlanConfig(const Scenario& scenario);
+// The planner's input text for a scenario (a shape spec or a file path).
+std::string strokeInput(const Scenario& scenario);
+// The session's settings for a scenario on a robot whose poses are known.
+SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses);
+
+// The scenario's strokes, planned; throws one line naming the input when
+// it cannot be planned. Notes go to the plan's notes.
+StrokePlan planScenario(const Scenario& scenario);
+
+// What a run is done on.
+struct DrawingRunSetup {
+  RobotBackend* robot = nullptr;
+  const RobotModel* model = nullptr;
+  const JointPoses* poses = nullptr;
+  const SimulationTruth* truth = nullptr;  // the twin's; null on the robot
+  std::function<void(const SessionProgress&)> progress;
+};
+
+// Everything a run gave.
+struct DrawingRunResult {
+  StrokePlan plan;
+  SessionResult session;
+  RunContext context;  // what the report needs beside the session
+  nlohmann::json metrics;
+  std::vector<std::string> violations;  // the bounds missed, as text
+  // Whether the drawing passed: completed and every bound met.
+  bool passed() const { return session.completed && violations.empty(); }
+};
+
+// Runs the scenario's drawing (planned by planScenario) and judges it.
+// Throws one line before any motion when the sheet is not found or the
+// drawing is out of reach; a stop on the way is a result (completed false).
+DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const DrawingRunSetup& setup);
+
+// The exit statuses of every program, as the README's table has them.
+namespace exit_status {
+constexpr int kPassed = 0;         // done, and every bound met
+constexpr int kError = 1;          // nothing or not all was done: the message says why
+constexpr int kDrawingFailed = 2;  // done, but the drawing missed a bound or could not be judged
+}  // namespace exit_status
+
+}  // namespace baxter

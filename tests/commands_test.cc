@@ -1,0 +1,155 @@
+// baxter-draw as a user runs it, careless or hostile: output paths with
+// quotes, names that try to leave their folder, Ctrl-C and SIGTERM in the
+// middle of a drawing or a comparison. Runs the built program.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "io/child_process.h"
+#include "io/result_folder.h"
+#include "io/text_file.h"
+
+namespace baxter {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kProgram = std::string(BAXTER_BIN_DIR) + "/baxter-draw";
+const std::string kScenarios = std::string(BAXTER_SOURCE_DIR) + "/scenarios";
+
+class CommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ =
+        fs::path(BAXTER_TEST_OUTPUT_DIR) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  // Runs the program with args, its output into root_/name.log.
+  ChildExit run(const std::vector<std::string>& args, const std::string& name) {
+    ChildSpec spec;
+    spec.argv = {kProgram};
+    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.stdout_path = (root_ / (name + ".log")).string();
+    spec.stderr_path = "=stdout";
+    return runChild(spec);
+  }
+  std::string log(const std::string& name) { return readTextFile((root_ / (name + ".log")).string(), "log"); }
+  // Starts the program and sends it a signal after it has drawn a while.
+  ChildExit interrupt(const std::vector<std::string>& args, int signal_number, double after_s,
+                      const std::string& name) {
+    ChildSpec spec;
+    spec.argv = {kProgram};
+    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.stdout_path = (root_ / (name + ".log")).string();
+    spec.stderr_path = "=stdout";
+    const pid_t pid = startChild(spec);
+    EXPECT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
+    kill(pid, signal_number);
+    return waitChild(pid);
+  }
+  fs::path root_;
+};
+
+TEST_F(CommandsTest, AnOutputPathWithQuotesIsOnlyData) {
+  const fs::path out = root_ / "it's; touch pwned; '";
+  const ChildExit exit = run(
+      {"run", kScenarios + "/thesis/circle_mark_impedance.yaml", "--out", out.string(), "--quiet"}, "quotes");
+  EXPECT_TRUE(exit.started);
+  EXPECT_EQ(exit.exit_code, 0) << log("quotes");
+  EXPECT_TRUE(fs::exists(out / "plot_forces.png")) << "the plots were lost: " << log("quotes");
+  EXPECT_FALSE(fs::exists(root_ / "pwned"));
+  EXPECT_FALSE(fs::exists("pwned"));
+  EXPECT_TRUE(isResultFolder(out.string()));
+}
+
+TEST_F(CommandsTest, AFolderOfTheUsersIsRefusedBeforeAnyWork) {
+  const fs::path mine = root_ / "my_data";
+  fs::create_directories(mine);
+  std::ofstream(mine / "results.csv") << "precious";
+  const auto start = std::chrono::steady_clock::now();
+  const ChildExit exit =
+      run({"run", kScenarios + "/default.yaml", "--out", mine.string(), "--quiet"}, "mine");
+  EXPECT_EQ(exit.exit_code, 1);
+  EXPECT_NE(log("mine").find("is not a result of this program"), std::string::npos) << log("mine");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0)
+      << "refused only after the drawing";
+  EXPECT_EQ(readTextFile((mine / "results.csv").string(), "data"), "precious");
+  EXPECT_FALSE(fs::exists(root_ / "my_data.previous"));
+  // A file as the output folder, and '.', are refused too.
+  std::ofstream(root_ / "a_file") << "keep";
+  EXPECT_EQ(
+      run({"run", kScenarios + "/default.yaml", "--out", (root_ / "a_file").string()}, "file").exit_code, 1);
+  EXPECT_EQ(readTextFile((root_ / "a_file").string(), "data"), "keep");
+  EXPECT_EQ(run({"play", "--out", "."}, "dot").exit_code, 1);
+  EXPECT_NE(log("dot").find("folder name of its own"), std::string::npos) << log("dot");
+}
+
+TEST_F(CommandsTest, CtrlCStopsADrawingAndKeepsAMarkedFolder) {
+  const fs::path out = root_ / "smiley";
+  const ChildExit exit = interrupt({"run", kScenarios + "/default.yaml", "--out", out.string(), "--quiet"},
+                                   SIGINT, 1.5, "ctrl_c");
+  EXPECT_EQ(exit.exit_code, 130) << log("ctrl_c");
+  ASSERT_TRUE(isResultFolder(out.string())) << log("ctrl_c");
+  EXPECT_NE(readTextFile((out / kResultMarker).string(), "marker").find("interrupted"), std::string::npos);
+  const std::string metrics = readTextFile((out / "metrics.json").string(), "metrics");
+  EXPECT_NE(metrics.find("\"interrupted\": true"), std::string::npos);
+  EXPECT_NE(metrics.find("\"completed\": false"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "log.csv"));
+}
+
+// A scenario whose name tries to leave the comparison's folder and to get
+// into its HTML.
+void writeHostileScenario(const fs::path& path) {
+  std::ofstream(path) << "name: \"../../escaped <b>bold</b>\"\n"
+                         "input: {kind: shape, shape: circle_mark, diameter_mm: 30}\n"
+                         "controller: {type: impedance}\n";
+}
+
+TEST_F(CommandsTest, CompareKeepsNamesInsideItsFolderAndOutOfItsHtml) {
+  const fs::path scenario = root_ / "hostile.yaml";
+  writeHostileScenario(scenario);
+  const fs::path out = root_ / "compare";
+  const ChildExit exit =
+      run({"compare", scenario.string(), "--runs", "1", "--jobs", "1", "--out", out.string()}, "compare");
+  EXPECT_EQ(exit.exit_code, 0) << log("compare");
+  EXPECT_FALSE(fs::exists(root_.parent_path() / "escaped <b>bold<"));
+  for (const auto& entry : fs::recursive_directory_iterator(root_.parent_path().parent_path())) {
+    EXPECT_EQ(entry.path().string().find("escaped <b>"), std::string::npos) << entry.path();
+  }
+  EXPECT_TRUE(
+      fs::exists(out / "runs" / safePathComponent("../../escaped <b>bold</b>") / "run1" / "drawn.png"));
+  const std::string html = readTextFile((out / "compare.html").string(), "html");
+  EXPECT_EQ(html.find("<b>bold"), std::string::npos);
+  EXPECT_NE(html.find("&lt;b&gt;bold"), std::string::npos);
+  EXPECT_TRUE(isResultFolder(out.string()));
+}
+
+TEST_F(CommandsTest, SigtermStopsCompareAndItsRuns) {
+  const fs::path out = root_ / "compare";
+  const ChildExit exit = interrupt(
+      {"compare", kScenarios + "/default.yaml", "--runs", "4", "--jobs", "2", "--out", out.string()}, SIGTERM,
+      2.5, "sigterm");
+  EXPECT_EQ(exit.exit_code, 143) << log("sigterm");
+  ASSERT_TRUE(isResultFolder(out.string())) << log("sigterm");
+  EXPECT_NE(readTextFile((out / kResultMarker).string(), "marker").find("interrupted"), std::string::npos);
+  // No run is left behind: nothing still writes under the folder.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    std::ifstream cmdline(entry.path() / "cmdline");
+    std::string text((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find(out.string() + ".partial"), std::string::npos) << "an orphaned run: " << entry.path();
+  }
+  // The runs that were under way say they were interrupted.
+  const std::string md = readTextFile((out / "compare.md").string(), "table");
+  EXPECT_NE(md.find("interrupted"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace baxter

@@ -1,0 +1,258 @@
+// The rules that keep a user's files and a run's verdict safe: the result
+// folder replaces only what this project made, child programs never go
+// through a shell, and a metric that cannot be measured fails its bound.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "io/child_process.h"
+#include "io/interrupt.h"
+#include "io/result_folder.h"
+#include "io/text_file.h"
+#include "report/drawing_report.h"
+
+namespace baxter {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ReliabilityTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("baxter-reliability-" + std::to_string(getpid()) + "-" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  static void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+  static std::string read(const fs::path& path) { return readTextFile(path.string(), "test file"); }
+
+  std::string errorOf(const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path root_;
+};
+
+TEST_F(ReliabilityTest, AFolderThisProgramDidNotMakeIsRefusedAndKept) {
+  const fs::path mine = root_ / "thesis";
+  fs::create_directories(mine);
+  write(mine / "chapter1.tex", "years of work");
+  const std::string error = errorOf([&] { ResultFolder folder(mine.string()); });
+  EXPECT_NE(error.find("is not a result of this program"), std::string::npos) << error;
+  EXPECT_EQ(read(mine / "chapter1.tex"), "years of work");
+  EXPECT_FALSE(fs::exists(root_ / "thesis.previous"));
+  // Nothing was left beside it either.
+  EXPECT_EQ(std::distance(fs::directory_iterator(root_), fs::directory_iterator()), 1);
+}
+
+TEST_F(ReliabilityTest, AFileGivenAsTheOutputIsRefusedAndKept) {
+  const fs::path file = root_ / "notes.txt";
+  write(file, "keep me");
+  const std::string error = errorOf([&] { checkResultTarget(file.string()); });
+  EXPECT_NE(error.find("is not a folder"), std::string::npos) << error;
+  EXPECT_EQ(read(file), "keep me");
+}
+
+TEST_F(ReliabilityTest, AnUnmarkedPreviousFolderIsRefusedBeforeAnyWork) {
+  write(root_ / "x", "");
+  fs::remove(root_ / "x");
+  fs::create_directories(root_ / "out.previous");
+  write(root_ / "out.previous" / "data", "mine");
+  const std::string error = errorOf([&] { checkResultTarget((root_ / "out").string()); });
+  EXPECT_NE(error.find("out.previous"), std::string::npos) << error;
+  EXPECT_EQ(read(root_ / "out.previous" / "data"), "mine");
+}
+
+TEST_F(ReliabilityTest, AResultReplacesOnlyAnEarlierResultAndKeepsItAsPrevious) {
+  const fs::path out = root_ / "out";
+  {
+    ResultFolder first(out.string());
+    write(fs::path(first.path()) / "metrics.json", "first");
+    first.finish();
+  }
+  EXPECT_TRUE(isResultFolder(out.string()));
+  {
+    ResultFolder second((out.string() + "/"));  // a trailing slash names the same folder
+    EXPECT_EQ(second.target(), out.string());
+    write(fs::path(second.path()) / "metrics.json", "second");
+    second.finish(ResultState::kInterrupted);
+  }
+  EXPECT_EQ(read(out / "metrics.json"), "second");
+  EXPECT_EQ(read(root_ / "out.previous" / "metrics.json"), "first");
+  EXPECT_NE(read(out / kResultMarker).find("interrupted"), std::string::npos);
+}
+
+TEST_F(ReliabilityTest, AnEmptyFolderMayBecomeAResult) {
+  fs::create_directories(root_ / "empty");
+  ResultFolder folder((root_ / "empty").string());
+  folder.finish();
+  EXPECT_TRUE(isResultFolder((root_ / "empty").string()));
+}
+
+TEST_F(ReliabilityTest, DotAndRootAreNoOutputFolders) {
+  for (const std::string bad : {".", "..", "/", "./", "a/..", ""}) {
+    EXPECT_FALSE(errorOf([&] { checkResultTarget(bad); }).empty()) << "'" << bad << "' was accepted";
+  }
+}
+
+TEST_F(ReliabilityTest, AFailedRunLeavesNothingBehind) {
+  const fs::path out = root_ / "out";
+  std::string partial;
+  try {
+    ResultFolder folder(out.string());
+    partial = folder.path();
+    write(fs::path(partial) / "half", "written");
+    throw std::runtime_error("the drawing failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_FALSE(fs::exists(partial));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ReliabilityTest, PartialFoldersOfDeadProcessesAreRemovedOthersKept) {
+  // A process that has ended: its id is free (or someone else's, which we
+  // would then keep: the test forks one and reaps it to know it is dead).
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  int status = 0;
+  waitpid(dead, &status, 0);
+  const fs::path stale = root_ / ("out.partial-" + std::to_string(dead));
+  fs::create_directories(stale);
+  write(stale / kResultMarker, "baxter-draw result: in progress\n");
+  const fs::path alive = root_ / ("out.partial-" + std::to_string(getppid()));
+  fs::create_directories(alive);
+  write(alive / kResultMarker, "baxter-draw result: in progress\n");
+  const fs::path foreign = root_ / "out.partial-1x";
+  fs::create_directories(foreign);
+  ResultFolder folder((root_ / "out").string());
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(foreign));
+}
+
+TEST_F(ReliabilityTest, NamesBecomeOneSafePathComponent) {
+  EXPECT_EQ(safePathComponent("smiley_impedance"), "smiley_impedance");
+  EXPECT_EQ(safePathComponent("../../../x"), "___.._.._x");
+  EXPECT_EQ(safePathComponent("a b'c;rm -rf"), "a_b_c_rm_-rf");
+  EXPECT_EQ(safePathComponent(""), "unnamed");
+  EXPECT_EQ(safePathComponent(".."), "__");
+  EXPECT_EQ(safePathComponent(std::string(500, 'a')).size(), 100u);
+  for (const std::string name : {"../x", "/etc/passwd", "a/../../b", ".hidden"}) {
+    const std::string safe = safePathComponent(name);
+    EXPECT_EQ(safe.find('/'), std::string::npos);
+    EXPECT_NE(safe.front(), '.');
+  }
+}
+
+TEST_F(ReliabilityTest, ChildProgramsGetTheirArgumentsWithoutAShell) {
+  const fs::path pwned = root_ / "pwned";
+  const std::string hostile = "x'; touch " + pwned.string() + "; echo '";
+  ChildSpec spec;
+  spec.argv = {"printf", "%s", hostile};
+  spec.working_dir = root_.string();
+  spec.stdout_path = (root_ / "out.txt").string();
+  const ChildExit exit = runChild(spec);
+  EXPECT_TRUE(exit.succeeded()) << exit.describe();
+  EXPECT_EQ(read(root_ / "out.txt"), hostile);
+  EXPECT_FALSE(fs::exists(pwned));
+}
+
+TEST_F(ReliabilityTest, ChildExitStatusesAndSignalsAreReported) {
+  ChildSpec fails;
+  fails.argv = {"false"};
+  const ChildExit failed = runChild(fails);
+  EXPECT_TRUE(failed.started);
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_FALSE(failed.succeeded());
+
+  ChildSpec killed;
+  killed.argv = {"sh", "-c", "kill -TERM $$"};
+  const ChildExit signalled = runChild(killed);
+  EXPECT_EQ(signalled.signal, SIGTERM);
+  EXPECT_FALSE(signalled.succeeded());
+
+  ChildSpec missing;
+  missing.argv = {"no-such-program-anywhere"};
+  EXPECT_FALSE(runChild(missing).started);
+  EXPECT_FALSE(programAvailable("no-such-program-anywhere"));
+  EXPECT_TRUE(programAvailable("sh"));
+
+  ChildSpec elsewhere;
+  elsewhere.argv = {"pwd"};
+  elsewhere.working_dir = root_.string();
+  elsewhere.stdout_path = (root_ / "pwd.txt").string();
+  EXPECT_TRUE(runChild(elsewhere).succeeded());
+  EXPECT_EQ(read(root_ / "pwd.txt"), fs::canonical(root_).string() + "\n");
+}
+
+TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {
+  installInterruptHandlers();
+  clearInterruptForTests();
+  ChildSpec sleeper;
+  sleeper.argv = {"sleep", "30"};
+  const pid_t pid = startChild(sleeper);
+  ASSERT_GT(pid, 0);
+  raise(SIGTERM);  // as if the program were asked to stop
+  EXPECT_EQ(interruptSignal(), SIGTERM);
+  const ChildExit exit = waitChild(pid);
+  EXPECT_EQ(exit.signal, SIGTERM);
+  EXPECT_EQ(interruptExitStatus(SIGTERM), 143);
+  EXPECT_EQ(interruptExitStatus(SIGINT), 130);
+  clearInterruptForTests();
+}
+
+TEST_F(ReliabilityTest, InputsMustBeRegularFiles) {
+  const fs::path fifo = root_ / "fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(errorOf([&] { readTextFile(fifo.string(), "scenario"); }).find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readTextFile(root_.string(), "scenario"); }).find("is a folder"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readTextFile("/dev/zero", "scenario"); }).find("not a regular file"),
+            std::string::npos);
+  write(root_ / "big", std::string(2000, 'x'));
+  EXPECT_NE(
+      errorOf([&] { requireRegularFile((root_ / "big").string(), "scenario", 1000); }).find("too large"),
+      std::string::npos);
+}
+
+TEST_F(ReliabilityTest, AMetricThatCannotBeMeasuredFailsItsBound) {
+  Scenario scenario;
+  scenario.bounds.push_back({"chamfer_mm", 0.0, 1.5});
+  scenario.bounds.push_back({"coverage", 0.9, 1.0});
+  nlohmann::json metrics;
+  metrics["chamfer_mm"] = std::numeric_limits<double>::quiet_NaN();
+  metrics["coverage"] = 0.95;
+  const std::vector<std::string> missed = boundViolations(metrics, scenario);
+  ASSERT_FALSE(missed.empty());
+  EXPECT_NE(missed.front().find("chamfer_mm could not be measured"), std::string::npos) << missed.front();
+  metrics["chamfer_mm"] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(boundViolations(metrics, scenario).empty());
+  metrics["chamfer_mm"] = 1.0;
+  EXPECT_TRUE(boundViolations(metrics, scenario).empty());
+  // Without a bound on it, an unmeasurable drawing still fails.
+  Scenario unbounded;
+  metrics["chamfer_mm"] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(boundViolations(metrics, unbounded).empty());
+}
+
+TEST_F(ReliabilityTest, HtmlIsEscapedInTextAndAttributes) {
+  EXPECT_EQ(htmlEscape("<b>'x' & \"y\""), "&lt;b&gt;&#39;x&#39; &amp; &quot;y&quot;");
+}
+
+}  // namespace
+}  // namespace baxter
