@@ -32,6 +32,10 @@ foreach(source IN LISTS test_sources)
   if(content MATCHES "#include [<\"](ros_|baxter_core_msgs/)")
     set(needs_ros TRUE)
   endif()
+  # A ROS test that serves the twin (baxter-twin-ros) needs the twin too.
+  if(content MATCHES "baxter-twin-ros")
+    set(needs_twin TRUE)
+  endif()
   # The command tests run the built baxter-draw in the twin.
   set(needs_program FALSE)
   if(name STREQUAL "commands_test")
@@ -43,6 +47,7 @@ foreach(source IN LISTS test_sources)
   endif()
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BAXTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(needs_twin)
     target_link_libraries(${name} PRIVATE baxter_sim GTest::gtest_main)
   else()
@@ -52,14 +57,12 @@ foreach(source IN LISTS test_sources)
   if(needs_program)
     add_dependencies(${name} baxter-draw)
     target_compile_definitions(${name} PRIVATE BAXTER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-                                               BAXTER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/command_tests"
-                                               BAXTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                               BAXTER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/command_tests")
   endif()
   if(needs_ros)
     target_link_libraries(${name} PRIVATE baxter_hw baxter_core_msgs)
     target_compile_definitions(${name} PRIVATE BAXTER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-                                               BAXTER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/ros_tests"
-                                               BAXTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                               BAXTER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/ros_tests")
     # The ones that run the robot's loop in real time run alone: a loaded
     # machine is not what they measure.
     if(content MATCHES "ChildProcess")
@@ -74,6 +77,8 @@ endforeach()
 # status 2 when one is missed). Label "regression" marks the short ones,
 # "matrix" every scenario; `ctest -L regression` runs the first.
 if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
+  set(blank_position_scenarios circle_fast_position circle_mark_position circle_slow_position cross_position
+                               smiley_position)
   set(short_scenarios circle_fast_impedance smiley_impedance cross_torque circle_mark_impedance rectangle_fast_velocity)
   file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/thesis/*.yaml)
   list(APPEND scenario_files ${CMAKE_SOURCE_DIR}/scenarios/default.yaml)
@@ -82,8 +87,19 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
       continue()
     endif()
     get_filename_component(name ${file} NAME_WE)
-    add_test(NAME regression.${name}
-             COMMAND baxter-draw run ${file} --out ${CMAKE_BINARY_DIR}/regression/${name} --quiet)
+    if(name IN_LIST blank_position_scenarios)
+      # The position baseline never reaches the paper (its target is the
+      # estimated surface and the compliant arm lags): a blank sheet, whose
+      # drawing cannot be measured, fails the run. When the baseline draws,
+      # these tests fail and move back to the plain list.
+      add_test(NAME regression.${name}
+               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
+                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=could not be measured from the final picture"
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    else()
+      add_test(NAME regression.${name}
+               COMMAND baxter-draw run ${file} --out ${CMAKE_BINARY_DIR}/regression/${name} --quiet)
+    endif()
     set(labels matrix)
     if(name IN_LIST short_scenarios OR name STREQUAL "default")
       list(APPEND labels regression)

@@ -50,9 +50,22 @@ class CommandsTest : public ::testing::Test {
     spec.stderr_path = "=stdout";
     const pid_t pid = startChild(spec);
     EXPECT_GT(pid, 0);
+    // From when it handles the signal (a loaded machine loads slowly).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!handlesSigterm(pid) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
     kill(pid, signal_number);
     return waitChild(pid);
+  }
+  // Whether the process has its stop handlers installed (SigCgt).
+  static bool handlesSigterm(pid_t pid) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigCgt:", 0) == 0)
+        return (std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1)) & 1;
+    }
+    return false;
   }
   fs::path root_;
 };
@@ -94,7 +107,7 @@ TEST_F(CommandsTest, AFolderOfTheUsersIsRefusedBeforeAnyWork) {
 TEST_F(CommandsTest, CtrlCStopsADrawingAndKeepsAMarkedFolder) {
   const fs::path out = root_ / "smiley";
   const ChildExit exit = interrupt({"run", kScenarios + "/default.yaml", "--out", out.string(), "--quiet"},
-                                   SIGINT, 1.5, "ctrl_c");
+                                   SIGINT, 1.0, "ctrl_c");
   EXPECT_EQ(exit.exit_code, 130) << log("ctrl_c");
   ASSERT_TRUE(isResultFolder(out.string())) << log("ctrl_c");
   EXPECT_NE(readTextFile((out / kResultMarker).string(), "marker").find("interrupted"), std::string::npos);

@@ -96,6 +96,19 @@ TEST_F(ReliabilityTest, AResultReplacesOnlyAnEarlierResultAndKeepsItAsPrevious) 
   EXPECT_NE(read(out / kResultMarker).find("interrupted"), std::string::npos);
 }
 
+TEST_F(ReliabilityTest, AResultOfAnEarlierVersionIsStillOurs) {
+  const fs::path old = root_ / "old";
+  fs::create_directories(old);
+  for (const char* file : {"metrics.json", "scenario.yaml", "report.html", "drawn.png", "log.csv"})
+    write(old / file, "x");
+  EXPECT_TRUE(isResultFolder(old.string()));
+  write(old / "thesis.tex", "not ours");
+  EXPECT_FALSE(isResultFolder(old.string()));
+  fs::remove(old / "thesis.tex");
+  fs::create_directories(old / "subfolder");
+  EXPECT_FALSE(isResultFolder(old.string()));
+}
+
 TEST_F(ReliabilityTest, AnEmptyFolderMayBecomeAResult) {
   fs::create_directories(root_ / "empty");
   ResultFolder folder((root_ / "empty").string());

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/result_folder.h"
 #include "ros_support.h"
 
 namespace baxter {
@@ -176,8 +177,9 @@ TEST(RosFaults, CtrlCIsACleanStop) {
   ChildProcess run(client(folder / "out", {"--yes"}), folder / "client.log");
   ASSERT_TRUE(run.waitForOutput("  drawing 1", 60.0)) << run.output();
   run.signal(SIGINT);
-  EXPECT_EQ(run.wait(20.0), 1) << run.output();
-  EXPECT_NE(run.output().find("interrupted (Ctrl-C)"), std::string::npos) << run.output();
+  EXPECT_EQ(run.wait(20.0), 130) << run.output();
+  EXPECT_NE(run.output().find("interrupted by Ctrl-C"), std::string::npos) << run.output();
+  EXPECT_TRUE(isResultFolder((folder / "out").string())) << run.output();
   EXPECT_TRUE(fs::exists(folder / "out" / "run.bag"));
   EXPECT_TRUE(robot.running()) << "the robot side is untouched";
 }

@@ -180,11 +180,12 @@ RunOutcome runScenario(const RunOptions& options) {
     throw;
   }
   // The backend is closed here (a bag is complete before it moves).
+  const bool passed = run.passed();
   outcome.metrics = std::move(run.metrics);
   outcome.violations = std::move(run.violations);
   if (run.session.interrupted_by) outcome.metrics["interrupt_signal"] = run.session.interrupted_by;
   for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
-  outcome.metrics["passed"] = run.passed();
+  outcome.metrics["passed"] = passed;
   if (!outcome.violations.empty()) outcome.metrics["bounds_missed"] = outcome.violations;
   run.context.versions = libraryVersions();
   run.context.extra_files = files;
@@ -401,9 +402,14 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
       for (Job* job : running) kill(job->pid, interruptSignal());
       passed_on = true;
     }
+    // Polled, so that a stop request between the check above and the wait
+    // is passed on within a tick, not after a whole run.
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid > 0) reap(pid, status);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0)
+      reap(pid, status);
+    else
+      usleep(20000);
   }
 
   // Aggregate the runs that finished their drawing (passed or bounds missed).

@@ -95,7 +95,22 @@ fs::path parentOf(const fs::path& path) {
 
 bool isResultFolder(const std::string& folder) {
   std::error_code error;
-  return fs::is_directory(folder, error) && fs::is_regular_file(fs::path(folder) / kResultMarker, error);
+  if (!fs::is_directory(folder, error)) return false;
+  if (fs::is_regular_file(fs::path(folder) / kResultMarker, error)) return true;
+  // A drawing's result from before the marker: its three own files, and
+  // nothing this project does not write.
+  static const char* const kOwn[] = {"metrics.json", "scenario.yaml", "report.html"};
+  for (const char* file : kOwn) {
+    if (!fs::is_regular_file(fs::path(folder) / file, error)) return false;
+  }
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    const std::string ext = it->path().extension().string();
+    const bool ours = ext == ".png" || ext == ".csv" || ext == ".json" || ext == ".yaml" || ext == ".html" ||
+                      ext == ".svg" || ext == ".gp" || ext == ".log" || ext == ".bag";
+    if (!ours || it->is_directory()) return false;
+  }
+  return !error;
 }
 
 std::string safePathComponent(const std::string& name) {

@@ -49,7 +49,9 @@ class ResultFolder {
 // normalised path. Throws one line naming target.
 std::string checkResultTarget(const std::string& target);
 
-// Whether folder is a result folder of this project (it has the marker).
+// Whether folder is a result folder of this project: it has the marker, or
+// it is a drawing's result from before the marker (metrics.json,
+// scenario.yaml and report.html, and only files of the kinds a run writes).
 bool isResultFolder(const std::string& folder);
 
 // A name from a scenario made safe as one path component: letters, digits,
