@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "model/joint_poses.h"
 #include "model/model_files.h"
 #include "scenario/scenario.h"
 
@@ -89,6 +90,121 @@ TEST(Scenario, TheEffectiveScenarioHasEveryDefaultAndReadsBackTheSame) {
   const std::string reread_text = effectiveScenarioText(reread);
   // The first line names the file it came from; the rest must be the same.
   EXPECT_EQ(reread_text.substr(reread_text.find('\n')), text.substr(text.find('\n')));
+}
+
+TEST(Scenario, AnEmptyOrCommentsOnlyFileIsRefused) {
+  // An empty file must not quietly run the default drawing.
+  for (const char* text : {"", "# only a comment\n\n# and another\n", "~\n"}) {
+    const std::string path = writeScenario("empty", text);
+    const std::string error = errorOf(path);
+    EXPECT_NE(error.find(path + ":1: has no fields"), std::string::npos) << "'" << text << "': " << error;
+  }
+}
+
+TEST(Scenario, ASecondDocumentIsRefusedWithItsLine) {
+  const std::string path = writeScenario("two_documents", "name: a\nseed: 1\n---\nname: b\n");
+  const std::string error = errorOf(path);
+  EXPECT_NE(error.find(path + ":3: a second YAML document"), std::string::npos) << error;
+  const std::string empty_second = writeScenario("two_documents_empty", "name: a\n---\n# nothing\n");
+  EXPECT_NE(errorOf(empty_second).find(empty_second + ":2: a second YAML document"), std::string::npos)
+      << errorOf(empty_second);
+}
+
+TEST(Scenario, ADuplicateKeyIsRefusedWithBothLines) {
+  const std::string top = writeScenario("duplicate_top", "name: a\nseed: 1\nname: b\n");
+  EXPECT_NE(errorOf(top).find(top + ":3: name: duplicate key, first at line 1"), std::string::npos)
+      << errorOf(top);
+  const std::string deep = writeScenario(
+      "duplicate_deep", "controller:\n  ik:\n    damping: 0.1\n    position_gain: 2\n    damping: 0.2\n");
+  EXPECT_NE(errorOf(deep).find(deep + ":5: controller.ik.damping: duplicate key, first at line 3"),
+            std::string::npos)
+      << errorOf(deep);
+  // In a flow map and in a map inside a list too.
+  const std::string flow = writeScenario("duplicate_flow", "bounds:\n  coverage: {min: 0.5, min: 0.9}\n");
+  EXPECT_NE(errorOf(flow).find("bounds.coverage.min: duplicate key, first at line 2"), std::string::npos)
+      << errorOf(flow);
+  const std::string listed = writeScenario("duplicate_listed", "notes:\n  - {a: 1, a: 2}\n");
+  EXPECT_NE(errorOf(listed).find("notes[0].a: duplicate key"), std::string::npos) << errorOf(listed);
+}
+
+TEST(Scenario, NotANumberAndInfinityAreRefused) {
+  const std::string nan = writeScenario("nan", "planning:\n  max_speed: .nan\n");
+  EXPECT_NE(errorOf(nan).find(nan + ":2: planning.max_speed: '.nan' is not a finite number"),
+            std::string::npos)
+      << errorOf(nan);
+  const std::string inf = writeScenario("inf", "bounds:\n  chamfer_mm: {max: .inf}\n");
+  EXPECT_NE(errorOf(inf).find(inf + ":2: bounds.chamfer_mm.max: '.inf' is not a finite number"),
+            std::string::npos)
+      << errorOf(inf);
+  const std::string listed = writeScenario("inf_list", "input:\n  centre_mm: [0, -.Inf]\n");
+  EXPECT_NE(errorOf(listed).find("input.centre_mm: item 2, '-.Inf', is not a finite number"),
+            std::string::npos)
+      << errorOf(listed);
+  const std::string whole = writeScenario("nan_seed", "seed: .NaN\n");
+  EXPECT_NE(errorOf(whole).find(whole + ":1: seed: '.NaN' is not a whole number"), std::string::npos)
+      << errorOf(whole);
+}
+
+TEST(Scenario, AnAliasCannotMakeAnEndlessOrAHugeTree) {
+  const std::string self = writeScenario("self_alias", "notes: &x [*x]\n");
+  EXPECT_NE(errorOf(self).find(self + ":1: nested deeper than 64 levels"), std::string::npos)
+      << errorOf(self);
+  std::string laughs = "a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+  for (int i = 1; i < 8; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  const std::string huge = writeScenario("laughs", laughs);
+  EXPECT_NE(errorOf(huge).find("more than 1000000 values (aliases expanded)"), std::string::npos)
+      << errorOf(huge);
+}
+
+TEST(Scenario, AScenarioIsReadFromTextAsFromAFile) {
+  const std::string text = "description: from memory\ninput: {kind: svg, path: drawing.svg}\nseed: 5\n";
+  const Scenario scenario = loadScenarioText(text, "bag:/run.bag/scenario.yaml", "/some/folder");
+  EXPECT_EQ(scenario.file, "bag:/run.bag/scenario.yaml");
+  EXPECT_EQ(scenario.name, "scenario");
+  EXPECT_EQ(scenario.description, "from memory");
+  EXPECT_EQ(scenario.input.path, "/some/folder/drawing.svg");
+  EXPECT_EQ(scenario.twin.seed, 5u);
+  try {
+    loadScenarioText("seed: 1\nplanning:\n  max_speed: -1\n", "memory.yaml", ".");
+    FAIL() << "no error for a value out of range";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("memory.yaml:3: planning.max_speed: -1 is out of range"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(loadScenarioText("", "memory.yaml", "."), std::runtime_error);
+}
+
+TEST(Scenario, AFolderIsNotAScenario) {
+  EXPECT_NE(errorOf(::testing::TempDir()).find("is a folder"), std::string::npos)
+      << errorOf(::testing::TempDir());
+}
+
+std::string posesErrorOf(const std::string& text) {
+  const std::string path = writeScenario("poses", text);
+  try {
+    JointPoses::load(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JointPosesFile, IsAsStrictAsAScenario) {
+  const std::string arm = "[0, 0, 0, 0, 0, 0, 0]";
+  EXPECT_NE(posesErrorOf("").find("has no fields"), std::string::npos) << posesErrorOf("");
+  const std::string twice = "ready:\n  left: " + arm + "\n  right: " + arm + "\n  left: " + arm + "\n";
+  EXPECT_NE(posesErrorOf(twice).find(":4: ready.left: duplicate key, first at line 2"), std::string::npos)
+      << posesErrorOf(twice);
+  const std::string nan = "ready:\n  left: [0, 0, .nan, 0, 0, 0, 0]\n  right: " + arm + "\n";
+  EXPECT_NE(posesErrorOf(nan).find("ready.left[2]: '.nan' is not a finite number"), std::string::npos)
+      << posesErrorOf(nan);
+  const std::string two = "ready:\n  left: " + arm + "\n  right: " + arm + "\n---\nother: {}\n";
+  EXPECT_NE(posesErrorOf(two).find(":4: a second YAML document"), std::string::npos) << posesErrorOf(two);
 }
 
 TEST(Scenario, EveryScenarioOfTheProjectLoads) {

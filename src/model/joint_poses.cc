@@ -1,7 +1,10 @@
 #include "model/joint_poses.h"
 
 #include <yaml-cpp/yaml.h>
+#include <cmath>
 #include <stdexcept>
+
+#include "scenario/yaml_fields.h"
 
 namespace baxter {
 
@@ -19,6 +22,10 @@ JointVector readArm(const YAML::Node& node, const std::string& where) {
       throw std::runtime_error(where + "[" + std::to_string(i) + "]: '" + node[i].Scalar() +
                                "' is not a number");
     }
+    if (!std::isfinite(q[i])) {
+      throw std::runtime_error(where + "[" + std::to_string(i) + "]: '" + node[i].Scalar() +
+                               "' is not a finite number");
+    }
   }
   return q;
 }
@@ -26,14 +33,7 @@ JointVector readArm(const YAML::Node& node, const std::string& where) {
 }  // namespace
 
 JointPoses JointPoses::load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot read the joint poses file");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = loadYamlFile(path, "joint poses");
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of pose names");
   JointPoses poses;
   poses.path_ = path;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/text_file.h"
 #include "scenario/yaml_fields.h"
 
 namespace baxter {
@@ -198,20 +199,19 @@ void bindBounds(YamlSection s, std::vector<MetricBound>& bounds) {
 
 }  // namespace
 
-Scenario loadScenario(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": no such scenario file");
-  const YAML::Node document = loadYamlFile(path, "scenario");
+Scenario loadScenarioText(const std::string& text, const std::string& name_for_errors,
+                          const std::string& base_dir) {
+  const YAML::Node document = loadYamlText(text, name_for_errors);
   Scenario scenario;
-  scenario.file = path;
-  scenario.name = std::filesystem::path(path).stem().string();
-  YamlSection root(document, path, "");
+  scenario.file = name_for_errors;
+  scenario.name = std::filesystem::path(name_for_errors).stem().string();
+  YamlSection root(document, name_for_errors, "");
   root.text("name", scenario.name);
   root.text("description", scenario.description);
   int seed = static_cast<int>(scenario.twin.seed);
   root.integer("seed", seed, 0, 1 << 30);
   scenario.twin.seed = static_cast<std::uint64_t>(seed);
-  const std::string directory = std::filesystem::path(path).parent_path().string();
-  bindInput(root.section("input"), scenario.input, directory.empty() ? "." : directory);
+  bindInput(root.section("input"), scenario.input, base_dir.empty() ? "." : base_dir);
   bindPlanning(root.section("planning"), scenario.planning);
   bindController(root.section("controller"), scenario.controller);
   bindScene(root.section("scene"), scenario.twin);
@@ -220,6 +220,11 @@ Scenario loadScenario(const std::string& path) {
   root.finish();
   scenario.effective = root.effective();
   return scenario;
+}
+
+Scenario loadScenario(const std::string& path) {
+  return loadScenarioText(readTextFile(path, "scenario"), path,
+                          std::filesystem::path(path).parent_path().string());
 }
 
 std::string effectiveScenarioText(const Scenario& scenario) {

@@ -62,6 +62,12 @@ struct Scenario {
 // file, the line, the field and the value of the first problem.
 Scenario loadScenario(const std::string& path);
 
+// A scenario held in memory (a bag's copy, a fuzzer's input): name_for_errors
+// stands for the file in messages and names the scenario by default;
+// relative input paths are taken from base_dir. Throws as loadScenario.
+Scenario loadScenarioText(const std::string& text, const std::string& name_for_errors,
+                          const std::string& base_dir);
+
 // The effective scenario as YAML text, every default filled in.
 std::string effectiveScenarioText(const Scenario& scenario);
 

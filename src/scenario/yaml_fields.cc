@@ -1,9 +1,13 @@
 #include "scenario/yaml_fields.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+
+#include "io/text_file.h"
 
 namespace baxter {
 
@@ -60,7 +64,8 @@ void YamlSection::number(const std::string& key, double& value, double min, doub
     } catch (const YAML::Exception&) {
       fail(key, scalarText(n) + " is not a number");
     }
-    if (!std::isfinite(parsed) || parsed < min || parsed > max) {
+    if (!std::isfinite(parsed)) fail(key, scalarText(n) + " is not a finite number");
+    if (parsed < min || parsed > max) {
       fail(key, format(parsed) + " is out of range [" + format(min) + ", " + format(max) + "]");
     }
     value = parsed;
@@ -132,7 +137,10 @@ void YamlSection::numbers(const std::string& key, double* value, size_t count, d
       } catch (const YAML::Exception&) {
         fail(key, "item " + std::to_string(i + 1) + ", " + scalarText(n[i]) + ", is not a number");
       }
-      if (!std::isfinite(parsed) || parsed < min || parsed > max) {
+      if (!std::isfinite(parsed)) {
+        fail(key, "item " + std::to_string(i + 1) + ", " + scalarText(n[i]) + ", is not a finite number");
+      }
+      if (parsed < min || parsed > max) {
         fail(key, "item " + std::to_string(i + 1) + ", " + format(parsed) + ", is out of range [" +
                       format(min) + ", " + format(max) + "]");
       }
@@ -166,14 +174,101 @@ void YamlSection::finish() const {
   }
 }
 
-YAML::Node loadYamlFile(const std::string& path, const std::string& purpose) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot read the " + purpose);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+namespace {
+
+// Deeper than any file of this project nests; also ends the walk of an
+// alias that contains itself.
+constexpr int kMaxYamlDepth = 64;
+// Aliases can make a small file a huge tree: the walk gives up past this.
+constexpr long kMaxYamlNodes = 1000000;
+
+int lineOf(const YAML::Node& node) { return node.Mark().is_null() ? 1 : node.Mark().line + 1; }
+
+std::string keyText(const YAML::Node& key) {
+  if (key.IsScalar()) return key.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << key;
+  return out.c_str();
+}
+
+// Refuses a key that a map holds twice (yaml-cpp keeps both, and lookups
+// see only the first), at any depth.
+void refuseDuplicateKeys(const YAML::Node& node, const std::string& name, const std::string& path, int depth,
+                         long& visited) {
+  if (++visited > kMaxYamlNodes) {
+    throw std::runtime_error(name + ":" + std::to_string(lineOf(node)) + ": more than " +
+                             std::to_string(kMaxYamlNodes) + " values (aliases expanded)");
   }
+  if (depth > kMaxYamlDepth) {
+    throw std::runtime_error(name + ":" + std::to_string(lineOf(node)) + ": nested deeper than " +
+                             std::to_string(kMaxYamlDepth) + " levels");
+  }
+  if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;
+    for (const auto& entry : node) {
+      const std::string key = keyText(entry.first);
+      const std::string child = path.empty() ? key : path + "." + key;
+      for (const auto& [earlier, line] : seen) {
+        if (earlier == key) {
+          throw std::runtime_error(name + ":" + std::to_string(lineOf(entry.first)) + ": " + child +
+                                   ": duplicate key, first at line " + std::to_string(line));
+        }
+      }
+      seen.emplace_back(key, lineOf(entry.first));
+      refuseDuplicateKeys(entry.second, name, child, depth + 1, visited);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      refuseDuplicateKeys(node[i], name, path + "[" + std::to_string(i) + "]", depth + 1, visited);
+    }
+  }
+}
+
+// The line of the "---" that starts the second document: the first one
+// after the first document's first node (the second one when the first
+// document is empty); else the line of the second document's first node.
+int secondDocumentLine(const std::string& text, const YAML::Node& first, const YAML::Node& second) {
+  const bool first_has_content = !first.IsNull() && !first.Mark().is_null();
+  int line = 1, markers = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string row = text.substr(start, end - start);
+    if (row.rfind("---", 0) == 0 && (row.size() == 3 || std::isspace(static_cast<unsigned char>(row[3])))) {
+      ++markers;
+      if (first_has_content ? line > first.Mark().line + 1 : markers == 2) return line;
+    }
+    start = end + 1;
+    ++line;
+  }
+  return lineOf(second);
+}
+
+}  // namespace
+
+YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(name_for_errors + ":" + std::to_string(e.mark.line + 1) +
+                             ": not valid YAML: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw std::runtime_error(name_for_errors + ":" +
+                             std::to_string(secondDocumentLine(text, documents[0], documents[1])) +
+                             ": a second YAML document (after ---); a file holds one");
+  }
+  if (documents.empty() || documents[0].IsNull() || (documents[0].IsMap() && documents[0].size() == 0)) {
+    throw std::runtime_error(name_for_errors + ":1: has no fields");
+  }
+  long visited = 0;
+  refuseDuplicateKeys(documents[0], name_for_errors, "", 0, visited);
+  return documents[0];
+}
+
+YAML::Node loadYamlFile(const std::string& path, const std::string& purpose) {
+  return loadYamlText(readTextFile(path, purpose), path);
 }
 
 }  // namespace baxter
