@@ -100,6 +100,31 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
                 run ${CMAKE_SOURCE_DIR}/scenarios/thesis/cross_torque.yaml --out /proc/baxter-draw/out --quiet)
   baxter_expect(run_errors.bad_field 1 "planning.max_speed: 'fast' is not a number"
                 run ${fixtures}/bad_field.yaml --out ${out}/x)
+  # The command line's refusals exit 1, as the help says (not CLI11's own
+  # 104-109), with the reason; a misspelt command is named as one.
+  baxter_expect(cli_errors.misspelt_command 1
+                "unknown command 'rnu' \\(commands: camera, strokes, run, report, compare, play\\)" rnu x.yaml)
+  baxter_expect(cli_errors.no_command 1 "A subcommand is required")
+  baxter_expect(cli_errors.help_is_not_an_error 0 "^$" --help)
+  baxter_expect(cli_errors.unknown_option 1 "not expected: --nope" run x.yaml --nope)
+  baxter_expect(cli_errors.negative_run_seed 1 "--seed: Value -1 not in range"
+                run ${CMAKE_SOURCE_DIR}/scenarios/default.yaml --seed -1 --out ${out}/x --quiet)
+  baxter_expect(cli_errors.negative_play_seed 1 "--seed: Value -1 not in range" play --seed -1 --out ${out}/x)
+  baxter_expect(cli_errors.strokes_nan_centre 1 "--center: 'nan,0' is not X,Y in finite numbers"
+                strokes shape:circle --center nan,0 --out ${out}/x)
+  baxter_expect(cli_errors.strokes_nan_speed 1 "--speed: 'nan' is not a finite number"
+                strokes shape:circle --speed nan --out ${out}/x)
+  function(baxter_bench_expect name expected_exit expected_text)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-bench>;${ARGN}"
+                                  -DEXPECTED_EXIT=${expected_exit} "-DEXPECTED_TEXT=${expected_text}"
+                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS "regression;matrix" TIMEOUT 60)
+  endfunction()
+  baxter_bench_expect(cli_errors.bench_negative_frames 1 "--frames: Value -5 not in range 1 to 10000" --frames -5)
+  baxter_bench_expect(cli_errors.bench_nan_seconds 1 "--sim-seconds: 'nan' is not a finite number"
+                      --sim-seconds nan)
+  baxter_bench_expect(cli_errors.bench_zero_seconds 1 "--sim-seconds: Value 0 not in range" --sim-seconds 0)
+  baxter_bench_expect(cli_errors.bench_not_a_number 1 "--frames: Value x not in range" --frames x)
 
   # Tic-tac-toe end to end: a scripted person who loses to minimax (the
   # game test derives the same script from the game's logic), and the

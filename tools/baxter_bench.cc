@@ -263,11 +263,29 @@ int main(int argc, char** argv) {
   double seconds = 20.0;
   int frames = 30;
   app.add_flag("--json", json, "print one JSON object");
-  app.add_option("--sim-seconds", seconds, "simulated time for the stepping figure")->capture_default_str();
-  app.add_option("--frames", frames, "frames for the rendering figure")->capture_default_str();
+  // CLI::Range lets NaN through (no comparison with it is true).
+  const CLI::Validator finite(
+      [](std::string& text) {
+        double value = 0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+                   ? std::string()
+                   : "'" + text + "' is not a finite number";
+      },
+      "FINITE");
+  app.add_option("--sim-seconds", seconds, "simulated time for the stepping figure")
+      ->check(finite & CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  app.add_option("--frames", frames, "frames for the rendering figure")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   bool ros_echo = false;
   app.add_flag("--ros-echo", ros_echo, "(internal) the echo node of the ROS round trip")->group("");
-  CLI11_PARSE(app, argc, argv);
+  // Every refusal of the command line exits 1; --help 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
 #ifdef BAXTER_HAVE_ROS
   if (ros_echo) return baxter::runRosEcho();
 #endif

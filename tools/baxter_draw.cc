@@ -7,6 +7,7 @@
 #include <thread>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -146,6 +147,25 @@ int main(int argc, char** argv) {
   camera->add_option("--out", out_dir, "output folder")->capture_default_str();
   camera->add_option("--pose", pose, "named pose of models/poses.yaml")->capture_default_str();
 
+  // CLI::Range lets NaN through (no comparison with it is true), and a NaN
+  // centre went on into the plan: every number is checked finite when read.
+  const CLI::Validator finite(
+      [](std::string& text) {
+        double value = 0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+                   ? std::string()
+                   : "'" + text + "' is not a finite number";
+      },
+      "FINITE");
+  const CLI::Validator finite_pair(
+      [&finite](std::string& text) {
+        const size_t comma = text.find(',');
+        std::string x = text.substr(0, comma), y = comma == std::string::npos ? "" : text.substr(comma + 1);
+        if (comma == std::string::npos || !finite(x).empty() || !finite(y).empty())
+          return "'" + text + "' is not X,Y in finite numbers";
+        return std::string();
+      },
+      "X,Y");
   StrokesOptions so;
   CLI::App* strokes = app.add_subcommand(
       "strokes",
@@ -158,15 +178,19 @@ int main(int argc, char** argv) {
                    "an image file, an .svg file, or a built-in shape: " + baxter::shapeSpecHelp())
       ->required();
   auto* scale =
-      strokes->add_option("--mm-per-px", so.mm_per_px,
-                          "scale of an image (the thesis's r, image centre at --center); for an SVG, mm per "
-                          "CSS pixel");
+      strokes
+          ->add_option("--mm-per-px", so.mm_per_px,
+                       "scale of an image (the thesis's r, image centre at --center); for an SVG, mm per "
+                       "CSS pixel")
+          ->check(finite);
   auto* size = strokes->add_option("--size", so.size,
                                    "W or WxH in mm: fit the drawing into this width (and height), centred at "
                                    "--center; default: images 300x200, SVGs their own size");
   scale->excludes(size);
   size->excludes(scale);
-  strokes->add_option("--center", so.centre, "X,Y in mm on the sheet")->capture_default_str();
+  strokes->add_option("--center", so.centre, "X,Y in mm on the sheet")
+      ->check(finite_pair)
+      ->capture_default_str();
   strokes->add_option("--out", so.out_dir, "output folder")->capture_default_str();
   strokes->add_option("--threshold", so.threshold, "images: grey level at or below which a pixel is line")
       ->capture_default_str();
@@ -178,6 +202,7 @@ int main(int argc, char** argv) {
   strokes
       ->add_option("--spur-px", so.spur_px,
                    "images: drop free branches shorter than this (0: twice the line width)")
+      ->check(finite)
       ->capture_default_str();
   strokes
       ->add_option(
@@ -191,13 +216,20 @@ int main(int argc, char** argv) {
           "smooth (bounded acceleration, slower in corners) or thesis (one point per tick at full speed)")
       ->check(CLI::IsMember({"smooth", "thesis"}))
       ->capture_default_str();
-  strokes->add_option("--speed", so.speed_mm_s, "mm/s, the largest drawing speed")->capture_default_str();
-  strokes->add_option("--acceleration", so.acceleration_mm_s2, "mm/s^2, along the path and across corners")
+  strokes->add_option("--speed", so.speed_mm_s, "mm/s, the largest drawing speed")
+      ->check(finite)
       ->capture_default_str();
-  strokes->add_option("--hover", so.hover_mm, "mm above the paper between strokes")->capture_default_str();
+  strokes->add_option("--acceleration", so.acceleration_mm_s2, "mm/s^2, along the path and across corners")
+      ->check(finite)
+      ->capture_default_str();
+  strokes->add_option("--hover", so.hover_mm, "mm above the paper between strokes")
+      ->check(finite)
+      ->capture_default_str();
   strokes->add_option("--corner", so.corner_mm, "mm, how far a rounded corner may cut inside")
+      ->check(finite)
       ->capture_default_str();
   strokes->add_option("--tolerance", so.tolerance_mm, "mm, SVG curves flattened within this")
+      ->check(finite)
       ->capture_default_str();
 
   baxter::RunOptions ro;
@@ -210,7 +242,9 @@ int main(int argc, char** argv) {
       "meets the scenario's bounds, 2 when a bound is missed, 1 on an error.");
   run->add_option("SCENARIO", ro.scenario_path, "scenario file (YAML)")->required();
   run->add_option("--out", ro.out_dir, "output folder (default out/NAME)");
-  auto* seed_option = run->add_option("--seed", seed, "seed of the run, instead of the scenario's");
+  // The same range as a scenario's seed field.
+  auto* seed_option = run->add_option("--seed", seed, "seed of the run, instead of the scenario's")
+                          ->check(CLI::Range(0, 1 << 30));
   run->add_option("--backend", ro.backend, "sim (the MuJoCo twin) or ros (the robot)")
       ->check(CLI::IsMember({"sim", "ros"}))
       ->capture_default_str();
@@ -268,14 +302,34 @@ int main(int argc, char** argv) {
                        "the simulated person's play: random, perfect (minimax) or script:CELLS, the person's "
                        "cells in turn (e.g. script:5,1,9; a scripted cell already taken is an error)")
           ->capture_default_str();
-  play->add_option("--seed", po.seed, "seed of the twin and of the simulated person")->capture_default_str();
+  play->add_option("--seed", po.seed, "seed of the twin and of the simulated person")
+      ->check(CLI::Range(0, 1 << 30))
+      ->capture_default_str();
   play->add_option("--backend", po.backend, "sim (the MuJoCo twin) or ros (the robot)")
       ->check(CLI::IsMember({"sim", "ros"}))
       ->capture_default_str();
   play->add_option("--out", po.out_dir, "output folder")->required();
   play->add_flag("--quiet", po.quiet, "no progress lines");
 
-  CLI11_PARSE(app, argc, argv);
+  // A word where the command belongs is a misspelt command, not a missing one.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string commands;
+    bool known = false;
+    for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+      commands += (commands.empty() ? "" : ", ") + command->get_name();
+      known = known || command->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "baxter-draw: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
+      return 1;
+    }
+  }
+  // Every refusal of the command line exits 1, as the help says; --help 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   try {
     if (camera->parsed()) return runCamera(out_dir, pose);
     if (run->parsed()) {
