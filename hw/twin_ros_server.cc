@@ -13,11 +13,14 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/UInt16.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <thread>
+#include <utility>
 
 #include "io/text_file.h"
 #include "model/model_files.h"
@@ -40,6 +43,45 @@ const std::vector<std::string>& jointStateNames() {
                                               "right_e1", "right_s0", "right_s1", "right_w0", "right_w1",
                                               "right_w2", "torso_t0"};
   return names;
+}
+
+// The longest joint_command_timeout taken, s. Baxter's default is 0.2 s;
+// with a longer one a single velocity or torque command drives the arm on
+// for that long after its sender is gone. The SDK documents no bound that
+// this project could check, so a conservative one: longer asks are clamped.
+constexpr double kMaxCommandTimeout = 5.0;
+
+// Says why an input was dropped or changed, at most once a second per
+// cause, with how many times it happened since it last said so: a sender
+// that gets a field wrong learns it without the log filling up at 1 kHz.
+class ThrottledReport {
+ public:
+  void say(const std::string& cause, const std::string& detail) {
+    Entry& entry = entries_[cause];
+    ++entry.count;
+    const auto now = Clock::now();
+    if (entry.reported && now - entry.last < std::chrono::seconds(1)) return;
+    const std::string times =
+        entry.count > 1 ? " (" + std::to_string(entry.count) + " times since the last report of it)" : "";
+    ROS_WARN("baxter-twin-ros: %s: %s%s", cause.c_str(), detail.c_str(), times.c_str());
+    entry.reported = true;
+    entry.last = now;
+    entry.count = 0;
+  }
+
+ private:
+  struct Entry {
+    bool reported = false;
+    Clock::time_point last;
+    long count = 0;
+  };
+  std::map<std::string, Entry> entries_;
+};
+
+std::string numberText(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 class Server {
@@ -83,7 +125,7 @@ class Server {
           fast));
       subs_.push_back(n.subscribe<std_msgs::Float64>(
           limbTopic(side, "joint_command_timeout"), 10,
-          [this](const std_msgs::Float64::ConstPtr& m) { twin_->setCommandTimeout(m->data); }));
+          [this, side](const std_msgs::Float64::ConstPtr& m) { onCommandTimeout(side, m->data); }));
       subs_.push_back(n.subscribe<std_msgs::Float64>(limbTopic(side, "set_speed_ratio"), 10,
                                                      [this, side](const std_msgs::Float64::ConstPtr& m) {
                                                        twin_->setPositionSpeedRatio(side, m->data);
@@ -176,10 +218,60 @@ class Server {
     twin_commanding_ = false;
   }
 
+  // A timeout that is not a positive number of seconds is refused (an
+  // infinite one would let one velocity command drive the arm forever); one
+  // above kMaxCommandTimeout is clamped to it.
+  void onCommandTimeout(ArmSide side, double seconds) {
+    const std::string topic = limbTopic(side, "joint_command_timeout");
+    const std::string keeps = "; the timeout stays " + numberText(twin_->config().command_timeout) + " s";
+    if (!std::isfinite(seconds)) {
+      reports_.say(topic + " not finite", numberText(seconds) + " is not a number of seconds" + keeps);
+    } else if (seconds <= 0) {
+      reports_.say(topic + " not positive", numberText(seconds) + " s is not a timeout" + keeps);
+    } else if (seconds > kMaxCommandTimeout) {
+      reports_.say(topic + " too long", numberText(seconds) + " s clamped to " +
+                                            numberText(kMaxCommandTimeout) +
+                                            " s (a command must not outlive its sender for longer)");
+      twin_->setCommandTimeout(kMaxCommandTimeout);
+    } else {
+      twin_->setCommandTimeout(seconds);
+    }
+  }
+
+  // Why a joint command cannot be followed (empty: it can).
+  static std::pair<std::string, std::string> commandProblem(
+      const baxter_core_msgs::JointCommand& m, const std::array<std::string, kArmJoints>& names) {
+    if (m.mode < 1 || m.mode > 4) {
+      return {"unknown mode",
+              "mode " + std::to_string(m.mode) + " (1 position, 2 velocity, 3 torque, 4 raw position)"};
+    }
+    if (m.command.size() != m.names.size()) {
+      return {"names and commands of different lengths",
+              std::to_string(m.names.size()) + " names, " + std::to_string(m.command.size()) + " commands"};
+    }
+    for (size_t i = 0; i < m.names.size(); ++i) {
+      if (std::find(names.begin(), names.end(), m.names[i]) == names.end()) {
+        return {"unknown joint",
+                "'" + m.names[i] + "' is not one of " + names.front() + " ... " + names.back()};
+      }
+      if (std::find(m.names.begin(), m.names.begin() + i, m.names[i]) != m.names.begin() + i) {
+        return {"joint named twice", "'" + m.names[i] + "'"};
+      }
+      if (!std::isfinite(m.command[i])) {
+        return {"value not finite", "'" + m.names[i] + "' " + numberText(m.command[i])};
+      }
+    }
+    return {};
+  }
+
   void onCommand(ArmSide side, const baxter_core_msgs::JointCommand& m) {
-    if (!state_.enabled) return;  // a disabled robot ignores commands
-    if (m.mode < 1 || m.mode > 4 || m.command.size() != m.names.size()) return;
     const std::array<std::string, kArmJoints>& names = armJointNames(side);
+    const auto [cause, detail] = commandProblem(m, names);
+    if (!cause.empty()) {
+      reports_.say(limbTopic(side, "joint_command") + " " + cause, detail + "; the command is dropped");
+      return;
+    }
+    if (!state_.enabled) return;  // a disabled robot ignores commands
     ArmCommand command;
     command.mode = static_cast<CommandMode>(m.mode);
     // Joints left out of a position command keep their place; of a velocity
@@ -294,6 +386,7 @@ class Server {
   }
 
   TwinRosOptions options_;
+  ThrottledReport reports_;
   std::unique_ptr<MujocoTwin> twin_;
   std::string master_;
   std::unique_ptr<ros::NodeHandle> node_;

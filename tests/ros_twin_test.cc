@@ -13,9 +13,13 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/UInt16.h>
 
+#include <array>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 
@@ -214,6 +218,174 @@ TEST_F(TwinOverRos, EnablesMovesInVelocityModeAndHoldsAfterTheTimeout) {
   EXPECT_LT(held - moved, 0.08) << "it stopped within about the timeout";
   on.data = false;
   enable.publish(on);
+}
+
+// The right arm as a client sees it: its joints in the joint states, its
+// command and timeout topics, and the robot's enable.
+struct RightArm {
+  Counter<sensor_msgs::JointState> joints;
+  Counter<baxter_core_msgs::AssemblyState> state;
+  ros::Publisher enable, command, timeout;
+  const std::vector<std::string> names{"right_s0", "right_s1", "right_e0", "right_e1",
+                                       "right_w0", "right_w1", "right_w2"};
+
+  explicit RightArm(ros::NodeHandle& node) {
+    joints.subscribe(node, "/robot/joint_states");
+    state.subscribe(node, "/robot/state");
+    enable = node.advertise<std_msgs::Bool>("/robot/set_super_enable", 1, true);
+    command = node.advertise<baxter_core_msgs::JointCommand>("/robot/limb/right/joint_command", 10);
+    timeout = node.advertise<std_msgs::Float64>("/robot/limb/right/joint_command_timeout", 10);
+  }
+  // Waits for the joint states and for the twin to listen; then enables.
+  bool connectAndEnable() {
+    const auto deadline = ros::WallTime::now() + ros::WallDuration(15.0);
+    while ((joints.count == 0 || command.getNumSubscribers() == 0 || timeout.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < deadline) {
+      ros::WallDuration(0.05).sleep();
+    }
+    std_msgs::Bool on;
+    on.data = true;
+    enable.publish(on);
+    while (ros::WallTime::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(state.mutex);
+        if (state.count > 0 && state.last.enabled) return true;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    return false;
+  }
+  void disable() {
+    std_msgs::Bool off;
+    off.data = false;
+    enable.publish(off);
+  }
+  std::array<double, 7> positions() {
+    std::array<double, 7> q;
+    q.fill(std::nan(""));
+    std::lock_guard<std::mutex> lock(joints.mutex);
+    for (size_t i = 0; i < joints.last.name.size(); ++i) {
+      for (size_t j = 0; j < names.size(); ++j)
+        if (joints.last.name[i] == names[j]) q[j] = joints.last.position[i];
+    }
+    return q;
+  }
+  void setTimeout(double seconds) {
+    std_msgs::Float64 m;
+    m.data = seconds;
+    timeout.publish(m);
+    ros::WallDuration(0.2).sleep();
+  }
+  // Sends a velocity command for s0 (the other joints still) at 100 Hz.
+  void driveS0(double speed, double seconds) {
+    baxter_core_msgs::JointCommand velocity;
+    velocity.mode = baxter_core_msgs::JointCommand::VELOCITY_MODE;
+    velocity.names = names;
+    velocity.command = {speed, 0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < seconds * 100; ++i) {
+      command.publish(velocity);
+      ros::WallDuration(0.01).sleep();
+    }
+  }
+};
+
+size_t occurrences(const std::string& text, const std::string& part) {
+  size_t count = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
+
+TEST_F(TwinOverRos, AnInfiniteCommandTimeoutIsRefusedAndALongOneClamped) {
+  RightArm arm(*node_);
+  ASSERT_TRUE(arm.connectAndEnable()) << twin_->output();
+  // Away from the nearer joint limit.
+  const double speed = arm.positions()[0] > 0 ? -0.2 : 0.2;
+
+  // +inf would let one velocity command drive the arm forever: refused, the
+  // 0.2 s timeout stays.
+  arm.setTimeout(std::numeric_limits<double>::infinity());
+  arm.driveS0(speed, 0.5);
+  const double moved = arm.positions()[0];
+  ros::WallDuration(0.6).sleep();
+  const double held = arm.positions()[0];
+  ros::WallDuration(0.5).sleep();
+  EXPECT_NEAR(arm.positions()[0], held, 0.005) << "the arm runs on after an infinite timeout";
+  EXPECT_LT(std::abs(held - moved), 0.08) << "it stopped within about the 0.2 s timeout";
+  EXPECT_NE(twin_->output().find("joint_command_timeout not finite: inf is not a number of seconds"),
+            std::string::npos)
+      << twin_->output();
+  arm.setTimeout(-1);
+  EXPECT_NE(twin_->output().find("joint_command_timeout not positive: -1 s is not a timeout"),
+            std::string::npos)
+      << twin_->output();
+
+  // A million seconds: clamped to 5 s; the arm runs on for 5 s, then holds.
+  arm.setTimeout(1e6);
+  EXPECT_NE(twin_->output().find("joint_command_timeout too long: 1e+06 s clamped to 5 s"), std::string::npos)
+      << twin_->output();
+  arm.driveS0(speed / 4, 0.2);
+  const double last_command = arm.positions()[0];
+  ros::WallDuration(1.0).sleep();
+  EXPECT_GT(std::abs(arm.positions()[0] - last_command), 0.03) << "a 5 s timeout, not 0.2 s";
+  ros::WallDuration(4.5).sleep();
+  const double stopped = arm.positions()[0];
+  ros::WallDuration(0.5).sleep();
+  EXPECT_NEAR(arm.positions()[0], stopped, 0.005) << "the arm runs on for longer than 5 s";
+  arm.setTimeout(0.2);
+  arm.disable();
+}
+
+TEST_F(TwinOverRos, AMalformedCommandIsReportedOncePerSecondAndDoesNotMoveTheArm) {
+  RightArm arm(*node_);
+  ASSERT_TRUE(arm.connectAndEnable()) << twin_->output();
+  const std::array<double, 7> start = arm.positions();
+  // Each would move every joint at 0.3 rad/s if it were followed.
+  baxter_core_msgs::JointCommand unknown_mode, lengths, unknown_joint, not_finite, twice;
+  unknown_mode.mode = 7;
+  unknown_mode.names = arm.names;
+  unknown_mode.command.assign(7, 0.3);
+  lengths = unknown_mode;
+  lengths.mode = baxter_core_msgs::JointCommand::VELOCITY_MODE;
+  lengths.command.pop_back();
+  unknown_joint = lengths;
+  unknown_joint.command.assign(7, 0.3);
+  unknown_joint.names[0] = "right_s9";
+  not_finite = unknown_joint;
+  not_finite.names = arm.names;
+  not_finite.command[3] = std::nan("");
+  twice = not_finite;
+  twice.command[3] = 0.3;
+  twice.names[6] = "right_s0";
+  const std::vector<baxter_core_msgs::JointCommand> malformed{unknown_mode, lengths, unknown_joint,
+                                                              not_finite, twice};
+  for (int i = 0; i < 250; ++i) {  // 2.5 s at 100 Hz
+    arm.command.publish(malformed[i % malformed.size()]);
+    ros::WallDuration(0.01).sleep();
+  }
+  ros::WallDuration(0.3).sleep();
+  const std::array<double, 7> end = arm.positions();
+  for (size_t j = 0; j < 7; ++j) EXPECT_NEAR(end[j], start[j], 0.01) << arm.names[j];
+
+  const std::string output = twin_->output();
+  const std::string topic = "/robot/limb/right/joint_command ";
+  for (const char* cause :
+       {"unknown mode: mode 7", "names and commands of different lengths: 7 names, 6",
+        "unknown joint: 'right_s9'", "value not finite: 'right_e1' nan", "joint named twice: 'right_s0'"}) {
+    const size_t reports = occurrences(output, topic + std::string(cause));
+    // 50 of each in 2.5 s: reported at 0, 1 and 2 s.
+    EXPECT_GE(reports, 2u) << cause << "\n" << output;
+    EXPECT_LE(reports, 4u) << cause << "\n" << output;
+  }
+  // A report after the first says how many were dropped since: about 20.
+  long most = 0;
+  for (size_t at = output.find(" times since the last report of it"); at != std::string::npos;
+       at = output.find(" times since the last report of it", at + 1)) {
+    const size_t open = output.rfind('(', at);
+    if (open != std::string::npos) most = std::max(most, std::atol(output.c_str() + open + 1));
+  }
+  EXPECT_GE(most, 10) << output;
+  EXPECT_LE(most, 30) << output;
+  arm.disable();
 }
 
 }  // namespace
