@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -204,17 +205,15 @@ void refuseDuplicateKeys(const YAML::Node& node, const std::string& name, const 
                              std::to_string(kMaxYamlDepth) + " levels");
   }
   if (node.IsMap()) {
-    std::vector<std::pair<std::string, int>> seen;
+    std::map<std::string, int> seen;  // key: line (a map: a file of many keys stays fast)
     for (const auto& entry : node) {
       const std::string key = keyText(entry.first);
       const std::string child = path.empty() ? key : path + "." + key;
-      for (const auto& [earlier, line] : seen) {
-        if (earlier == key) {
-          throw std::runtime_error(name + ":" + std::to_string(lineOf(entry.first)) + ": " + child +
-                                   ": duplicate key, first at line " + std::to_string(line));
-        }
+      const auto [earlier, first] = seen.emplace(key, lineOf(entry.first));
+      if (!first) {
+        throw std::runtime_error(name + ":" + std::to_string(lineOf(entry.first)) + ": " + child +
+                                 ": duplicate key, first at line " + std::to_string(earlier->second));
       }
-      seen.emplace_back(key, lineOf(entry.first));
       refuseDuplicateKeys(entry.second, name, child, depth + 1, visited);
     }
   } else if (node.IsSequence()) {
@@ -251,7 +250,7 @@ YAML::Node loadYamlText(const std::string& text, const std::string& name_for_err
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error(name_for_errors + ":" + std::to_string(e.mark.line + 1) +
+    throw std::runtime_error(name_for_errors + ":" + std::to_string(std::max(e.mark.line + 1, 1)) +
                              ": not valid YAML: " + e.msg);
   }
   if (documents.size() > 1) {
