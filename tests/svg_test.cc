@@ -225,6 +225,60 @@ TEST(SvgStrokes, BadDocumentsSayWhatIsWrong) {
             0u);
 }
 
+TEST(SvgStrokes, ARootOfNoSizeIsRefused) {
+  EXPECT_EQ(
+      errorOf([] { parse("<line x1=\"0\" y1=\"0\" x2=\"10\" y2=\"0\"/>", "viewBox=\"0 0 0 0\""); }),
+      "test.svg: the <svg> root's viewBox \"0 0 0 0\" has no area (its width and height must be positive)");
+  EXPECT_EQ(
+      errorOf([] { parse("<line x1=\"0\" y1=\"0\" x2=\"10\" y2=\"0\"/>", "width=\"0\" height=\"0\""); }),
+      "test.svg: the <svg> root's width \"0\" is not a positive length");
+  EXPECT_EQ(
+      errorOf([] { parse("<line x1=\"0\" y1=\"0\" x2=\"10\" y2=\"0\"/>", "width=\"100\" height=\"-5mm\""); }),
+      "test.svg: the <svg> root's height \"-5mm\" is not a positive length");
+}
+
+TEST(SvgStrokes, DeepOrHugeDocumentsAreRefusedBeforeParsing) {
+  // The XML parser recurses once per level: 100,000 levels would overflow
+  // the stack.
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<g>";
+  deep += "<path d=\"M0 0 L1 1\"/>";
+  for (int i = 0; i < 100000; ++i) deep += "</g>";
+  EXPECT_EQ(errorOf([&] { parse(deep); }), "test.svg: elements are nested deeper than 256 levels");
+  std::string many;
+  for (int i = 0; i < 200001; ++i) many += "<path d=\"M0 0 L1 1\"/>";
+  EXPECT_EQ(errorOf([&] { parse(many); }), "test.svg: more than 200000 elements");
+  // Markup in comments, CDATA and attribute values is no element.
+  const SvgStrokes quoted =
+      parse("<!-- <g><g><g> --><![CDATA[<g><g>]]><g data-x=\"<g>\"><path d=\"M0 0 L1 1\"/></g>");
+  EXPECT_EQ(quoted.strokes.size(), 1u);
+  std::string nested;
+  for (int i = 0; i < 200; ++i) nested += "<g transform=\"translate(1 0)\">";
+  nested += "<path d=\"M0 0 L1 0\"/>";
+  for (int i = 0; i < 200; ++i) nested += "</g>";
+  const SvgStrokes two_hundred = parse(nested);
+  ASSERT_EQ(two_hundred.strokes.size(), 1u);
+  expectPoints(two_hundred.strokes[0], {{200, 0}, {201, 0}});
+}
+
+TEST(SvgStrokes, AbsurdNumbersAreRefused) {
+  for (const std::string& body :
+       {std::string("<path d=\"M0 0 L 2e6 0\"/>"), std::string("<circle cx=\"0\" cy=\"0\" r=\"1e7\"/>"),
+        std::string("<path d=\"M0 0 C 0 0 5 -3e6 10 0\"/>"),
+        std::string("<g transform=\"scale(1e300)\"><path d=\"M0 0 L 1 0\"/></g>"),
+        std::string("<g transform=\"scale(1e5)\"><path d=\"M0 0 L 100 0\"/></g>"),
+        std::string("<path d=\"M0 0 A 1e9 1 0 0 1 10 0\"/>")}) {
+    const std::string error = errorOf([&] { parse(body); });
+    EXPECT_EQ(error.rfind("test.svg: ", 0), 0u) << body << ": " << error;
+    EXPECT_NE(error.find("1e6"), std::string::npos) << body << ": " << error;
+  }
+  // A number beyond a double's range does not parse at all.
+  EXPECT_EQ(errorOf([] { parse("<path d=\"M0 0 L 1e400 0\"/>"); }).rfind("test.svg: not a readable SVG (", 0),
+            0u);
+  // Large but sane numbers still read.
+  EXPECT_EQ(parse("<path d=\"M0 0 L 9e5 0\"/>").strokes.size(), 1u);
+}
+
 TEST(SvgStrokes, WrittenStrokesReadBackAsTheSame) {
   std::vector<Stroke> strokes{{{{-0.1, -0.05}, {0.1, -0.05}, {0.1, 0.05}}}, {{{0.0, 0.0}, {0.02, 0.01}}}};
   const SvgStrokes back = parseSvgStrokes(strokesSvg(strokes, SheetConfig{}), 1e-5, "strokes.svg");

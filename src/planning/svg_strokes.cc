@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -17,6 +19,27 @@ namespace {
 
 constexpr double kMetresPerCssPixel = 0.0254 / 96.0;
 const char* const kSvgNamespace = "http://www.w3.org/2000/svg";
+
+// A problem of the document's content, told as it is (the rest of SVG++'s
+// errors are wrapped as unreadable SVG).
+struct SvgInputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// Every coordinate, radius and transformed point must be finite and within
+// kMaxSvgCoordinate user units: beyond it no drawing fits a sheet, and the
+// flattening's chord counts would grow without bound.
+void requireSaneNumber(double value, const char* what) {
+  if (!std::isfinite(value) || std::abs(value) > kMaxSvgCoordinate) {
+    throw SvgInputError(std::string(what) + " " + number(value) + " is not a number within +-1e6 user units");
+  }
+}
 
 // One path command as SVG++ hands it over, in the element's own user units.
 // Curves are flattened only when the element ends, once its whole transform
@@ -54,7 +77,7 @@ class SvgFlattener {
   void on_enter_element(svgpp::tag::element::any) {
     transforms_.push_back(transforms_.back());
     commands_.clear();
-    rendering_.push_back(rendering_.empty() || rendering_.back());
+    rendering_.push_back(rendering_.empty() ? !root_disabled_ : rendering_.back());
   }
 
   void on_exit_element() {
@@ -100,30 +123,50 @@ class SvgFlattener {
 
   // Viewports: the first one is the page.
   void set_viewport(double x, double y, double width, double height) {
+    for (const double v : {x, y, width, height}) requireSaneNumber(v, "a viewport's size or position");
     if (have_page_) return;
     have_page_ = true;
     page_origin_ = {x, y};
     page_size_ = {width, height};
   }
   void set_viewbox_size(double, double) {}
-  void disable_rendering() { rendering_.back() = false; }
+  // SVG++ gives the root to this context itself, with no on_enter_element
+  // and so no entry of its own: a root of no size disables every element.
+  void disable_rendering() {
+    if (rendering_.empty()) {
+      root_disabled_ = true;
+    } else {
+      rendering_.back() = false;
+    }
+  }
 
   // Path data, absolute coordinates, shorthands expanded by SVG++.
   void path_move_to(double x, double y, svgpp::tag::coordinate::absolute) {
+    requirePoint(x, y);
     commands_.push_back(pathCommand(PathCommand::kMove, {x, y}));
   }
   void path_line_to(double x, double y, svgpp::tag::coordinate::absolute) {
+    requirePoint(x, y);
     commands_.push_back(pathCommand(PathCommand::kLine, {x, y}));
   }
   void path_quadratic_bezier_to(double x1, double y1, double x, double y, svgpp::tag::coordinate::absolute) {
+    requirePoint(x1, y1);
+    requirePoint(x, y);
     commands_.push_back(pathCommand(PathCommand::kQuadratic, {x, y}, {x1, y1}));
   }
   void path_cubic_bezier_to(double x1, double y1, double x2, double y2, double x, double y,
                             svgpp::tag::coordinate::absolute) {
+    requirePoint(x1, y1);
+    requirePoint(x2, y2);
+    requirePoint(x, y);
     commands_.push_back(pathCommand(PathCommand::kCubic, {x, y}, {x1, y1}, {x2, y2}));
   }
   void path_elliptical_arc_to(double rx, double ry, double x_axis_rotation, bool large_arc_flag,
                               bool sweep_flag, double x, double y, svgpp::tag::coordinate::absolute) {
+    requireSaneNumber(rx, "an arc's radius");
+    requireSaneNumber(ry, "an arc's radius");
+    requireSaneNumber(x_axis_rotation, "an arc's rotation");
+    requirePoint(x, y);
     PathCommand command = pathCommand(PathCommand::kArc, {x, y});
     command.rx = rx;
     command.ry = ry;
@@ -135,6 +178,11 @@ class SvgFlattener {
   void path_close_subpath() { commands_.push_back(pathCommand(PathCommand::kClose)); }
   void path_exit() {}
 
+  void requirePoint(double x, double y) {
+    requireSaneNumber(x, "a coordinate");
+    requireSaneNumber(y, "a coordinate");
+  }
+
   std::vector<std::vector<Eigen::Vector2d>> takePolylines() { return std::move(polylines_); }
   bool havePage() const { return have_page_; }
   Eigen::Vector2d pageOrigin() const { return page_origin_; }
@@ -143,6 +191,19 @@ class SvgFlattener {
  private:
   void flattenCommands() {
     const Eigen::Affine2d& to_page = transforms_.back();
+    // On the page too, so that no transform can blow a sane shape up.
+    for (const PathCommand& c : commands_) {
+      for (const Eigen::Vector2d* p : {&c.p1, &c.p2, &c.end}) {
+        const Eigen::Vector2d q = to_page * *p;
+        requireSaneNumber(q.x(), "a coordinate on the page");
+        requireSaneNumber(q.y(), "a coordinate on the page");
+      }
+      if (c.kind == PathCommand::kArc) {
+        const double r = std::max(std::abs(c.rx), std::abs(c.ry)) *
+                         Eigen::JacobiSVD<Eigen::Matrix2d>(to_page.linear()).singularValues()(0);
+        requireSaneNumber(r, "an arc's radius on the page");
+      }
+    }
     // The largest stretch of the transform turns the page tolerance into the
     // element's own units.
     const double stretch = Eigen::JacobiSVD<Eigen::Matrix2d>(to_page.linear()).singularValues()(0);
@@ -152,6 +213,11 @@ class SvgFlattener {
     Eigen::Vector2d current = Eigen::Vector2d::Zero(), subpath_start = Eigen::Vector2d::Zero();
     auto finish = [&]() {
       if (local.size() >= 2) {
+        point_count_ += local.size();
+        if (point_count_ > kMaxSvgPoints) {
+          throw SvgInputError("more than " + std::to_string(kMaxSvgPoints) +
+                              " points after flattening the curves");
+        }
         std::vector<Eigen::Vector2d> page;
         page.reserve(local.size());
         for (const Eigen::Vector2d& p : local) page.push_back(to_page * p);
@@ -250,6 +316,8 @@ class SvgFlattener {
   std::vector<PathCommand> commands_;
   std::vector<std::vector<Eigen::Vector2d>> polylines_;
   bool have_page_ = false;
+  bool root_disabled_ = false;
+  size_t point_count_ = 0;
   Eigen::Vector2d page_origin_ = Eigen::Vector2d::Zero(), page_size_ = Eigen::Vector2d::Zero();
 };
 
@@ -302,6 +370,92 @@ bool viewBoxSize(const rapidxml_ns::xml_node<>* root, double& width, double& hei
          height > 0;
 }
 
+// Refuses a document nested deeper than kMaxSvgDepth or with more than
+// kMaxSvgElements elements by a scan of its markup, before the recursive
+// parser sees it. Comments, CDATA, declarations and quoted attribute values
+// hold no element; an unterminated construct is left to the parser.
+void checkSvgStructure(const std::string& text, const std::string& source_name) {
+  size_t depth = 0, elements = 0;
+  size_t at = 0;
+  const size_t size = text.size();
+  auto skipPast = [&](const char* end) {
+    const size_t found = text.find(end, at);
+    at = found == std::string::npos ? size : found + std::strlen(end);
+  };
+  while ((at = text.find('<', at)) != std::string::npos) {
+    if (text.compare(at, 4, "<!--") == 0) {
+      skipPast("-->");
+    } else if (text.compare(at, 9, "<![CDATA[") == 0) {
+      skipPast("]]>");
+    } else if (text.compare(at, 2, "<?") == 0) {
+      skipPast("?>");
+    } else if (text.compare(at, 2, "<!") == 0) {
+      skipPast(">");
+    } else if (text.compare(at, 2, "</") == 0) {
+      if (depth > 0) --depth;
+      skipPast(">");
+    } else {
+      // A start tag: to its '>' outside quotes; "/>" closes it at once.
+      char quote = 0;
+      size_t i = at + 1;
+      for (; i < size; ++i) {
+        const char c = text[i];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (i >= size) return;
+      if (++elements > kMaxSvgElements) {
+        throw std::runtime_error(source_name + ": more than " + std::to_string(kMaxSvgElements) +
+                                 " elements");
+      }
+      if (text[i - 1] != '/' && ++depth > static_cast<size_t>(kMaxSvgDepth)) {
+        throw std::runtime_error(source_name + ": elements are nested deeper than " +
+                                 std::to_string(kMaxSvgDepth) + " levels");
+      }
+      at = i + 1;
+    }
+  }
+}
+
+// The root's width and height, when given, must be positive lengths, and
+// its viewBox must have an area: SVG draws nothing otherwise, and SVG++
+// disables the root's rendering.
+void checkRootSize(const rapidxml_ns::xml_node<>* root, const std::string& source_name) {
+  for (const char* name : {"width", "height"}) {
+    const rapidxml_ns::xml_attribute<>* attribute = root->first_attribute(name);
+    if (!attribute) continue;
+    const std::string value(attribute->value(), attribute->value_size());
+    char* end = nullptr;
+    const double length = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || !(length > 0.0) || !std::isfinite(length)) {
+      throw std::runtime_error(source_name + ": the <svg> root's " + name + " \"" + value +
+                               "\" is not a positive length");
+    }
+  }
+  const rapidxml_ns::xml_attribute<>* view_box = root->first_attribute("viewBox");
+  if (!view_box) return;
+  const std::string value(view_box->value(), view_box->value_size());
+  std::string text = value;
+  std::replace(text.begin(), text.end(), ',', ' ');
+  double x = 0, y = 0, width = 0, height = 0;
+  if (std::sscanf(text.c_str(), "%lf %lf %lf %lf", &x, &y, &width, &height) != 4) return;  // SVG++ says
+  for (const double v : {x, y, width, height}) {
+    if (!std::isfinite(v) || std::abs(v) > kMaxSvgCoordinate) {
+      throw std::runtime_error(source_name + ": the <svg> root's viewBox \"" + value +
+                               "\" holds a number beyond +-1e6");
+    }
+  }
+  if (!(width > 0.0) || !(height > 0.0)) {
+    throw std::runtime_error(source_name + ": the <svg> root's viewBox \"" + value +
+                             "\" has no area (its width and height must be positive)");
+  }
+}
+
 int countTextElements(const rapidxml_ns::xml_node<>* node) {
   int count = 0;
   for (const rapidxml_ns::xml_node<>* child = node->first_node(); child; child = child->next_sibling()) {
@@ -322,6 +476,7 @@ SvgStrokes parseSvgStrokes(const std::string& svg_text, double tolerance, const 
     throw std::runtime_error(source_name + ": the flattening tolerance must be positive, not " +
                              std::to_string(tolerance));
   }
+  checkSvgStructure(svg_text, source_name);
   std::string text = svg_text;
   rapidxml_ns::xml_document<> document;
   std::vector<char> buffer;
@@ -352,6 +507,8 @@ SvgStrokes parseSvgStrokes(const std::string& svg_text, double tolerance, const 
     if (!root) throw std::runtime_error(source_name + ": not an SVG document (no <svg> root element)");
   }
 
+  checkRootSize(root, source_name);
+
   // A root without width or height takes its viewBox's size, in pixels.
   SvgFlattener::length_factory_type lengths;
   double view_width = 0, view_height = 0;
@@ -362,6 +519,8 @@ SvgStrokes parseSvgStrokes(const std::string& svg_text, double tolerance, const 
   SvgFlattener flattener(tolerance / kMetresPerCssPixel, lengths);
   try {
     Traversal::load_document(static_cast<const rapidxml_ns::xml_node<>*>(root), flattener);
+  } catch (const SvgInputError& e) {
+    throw std::runtime_error(source_name + ": " + e.what());
   } catch (const std::exception& e) {
     throw std::runtime_error(source_name + ": not a readable SVG (" + e.what() + ")");
   }
