@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -438,6 +441,141 @@ TEST(StrokeOrder, ClosedStrokesAreEnteredAtTheirNearestVertex) {
   EXPECT_TRUE(isClosed(ordered.strokes[1]));
   EXPECT_EQ(ordered.strokes[1].points.front(), Eigen::Vector2d(0.05, 0.05));
   EXPECT_NEAR(strokeLength(ordered.strokes[1]), 0.4, 1e-12);
+}
+
+// The order as the planner first chose it, by a scan of every stroke at
+// every step and 2-opt over every run: what the grid and the bounded 2-opt
+// must reproduce exactly on drawings of up to a thousand strokes.
+std::vector<Stroke> scannedOrder(const std::vector<Stroke>& strokes) {
+  Eigen::Vector2d pen = strokeBounds(strokes).min;
+  std::vector<bool> drawn(strokes.size(), false);
+  std::vector<Stroke> order;
+  for (size_t count = 0; count < strokes.size(); ++count) {
+    double best = std::numeric_limits<double>::infinity();
+    size_t best_stroke = 0, best_vertex = 0;
+    bool best_reversed = false;
+    for (size_t s = 0; s < strokes.size(); ++s) {
+      if (drawn[s]) continue;
+      const auto& points = strokes[s].points;
+      if (isClosed(strokes[s])) {
+        for (size_t k = 0; k + 1 < points.size(); ++k) {
+          const double d = (points[k] - pen).squaredNorm();
+          if (d < best) best = d, best_stroke = s, best_vertex = k, best_reversed = false;
+        }
+        continue;
+      }
+      const double to_start = (points.front() - pen).squaredNorm();
+      const double to_end = (points.back() - pen).squaredNorm();
+      if (to_start < best) best = to_start, best_stroke = s, best_vertex = 0, best_reversed = false;
+      if (to_end < best) best = to_end, best_stroke = s, best_vertex = 0, best_reversed = true;
+    }
+    drawn[best_stroke] = true;
+    Stroke chosen = strokes[best_stroke];
+    if (best_reversed) {
+      chosen = reversed(chosen);
+    } else if (best_vertex > 0) {
+      const size_t ring = chosen.points.size() - 1;
+      Stroke rotated;
+      for (size_t i = 0; i < ring; ++i) rotated.points.push_back(chosen.points[(best_vertex + i) % ring]);
+      rotated.points.push_back(rotated.points.front());
+      chosen = rotated;
+    }
+    order.push_back(chosen);
+    pen = order.back().points.back();
+  }
+  const size_t n = order.size();
+  auto first = [&](size_t i) -> const Eigen::Vector2d& { return order[i].points.front(); };
+  auto last = [&](size_t i) -> const Eigen::Vector2d& { return order[i].points.back(); };
+  for (int pass = 0; pass < 30; ++pass) {
+    bool improved = false;
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = i; j < n; ++j) {
+        double before = 0, after = 0;
+        if (i > 0) {
+          before += (first(i) - last(i - 1)).norm();
+          after += (last(j) - last(i - 1)).norm();
+        }
+        if (j + 1 < n) {
+          before += (first(j + 1) - last(j)).norm();
+          after += (first(j + 1) - first(i)).norm();
+        }
+        if (after < before - 1e-12) {
+          std::reverse(order.begin() + i, order.begin() + j + 1);
+          for (size_t k = i; k <= j; ++k) {
+            if (!isClosed(order[k])) std::reverse(order[k].points.begin(), order[k].points.end());
+          }
+          improved = true;
+        }
+      }
+    }
+    if (!improved) break;
+  }
+  if (penUpTravel(order) > penUpTravel(strokes)) order = strokes;
+  return order;
+}
+
+TEST(StrokeOrder, SmallDrawingsKeepTheScannedOrderExactly) {
+  // Random drawings of 2 to 600 strokes on a coarse lattice, so that many
+  // ways in are equally near: open lines, closed squares, single points.
+  std::mt19937 rng(11);
+  for (const int count : {2, 3, 7, 20, 60, 200, 600}) {
+    std::uniform_int_distribution<int> cell(0, count < 20 ? 4 : 30), kind(0, 5);
+    std::vector<Stroke> strokes;
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector2d at(0.01 * cell(rng), 0.01 * cell(rng));
+      const int k = kind(rng);
+      if (k == 0) {
+        strokes.push_back({{at, at + Eigen::Vector2d(0.01, 0), at + Eigen::Vector2d(0.01, 0.01), at}});
+      } else if (k == 1) {
+        strokes.push_back({{at}});
+      } else {
+        strokes.push_back({{at, at + Eigen::Vector2d(0.01 * (k - 3), 0.01)}});
+      }
+    }
+    const std::vector<Stroke> expected = scannedOrder(strokes);
+    const OrderedStrokes ordered = orderStrokes(strokes);
+    ASSERT_EQ(ordered.strokes.size(), expected.size()) << count;
+    for (size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(ordered.strokes[i].points, expected[i].points) << count << " strokes, stroke " << i;
+    }
+  }
+}
+
+TEST(StrokeOrder, TwentyThousandStrokesOrderQuickly) {
+  // 20,000 short strokes scattered over a 400 x 280 mm page, as a large SVG
+  // of separate paths gives them: the nearest-neighbour search in a grid
+  // and 2-opt within bounded work take well under a second.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(-0.2, 0.2), y(-0.14, 0.14), d(-0.002, 0.002);
+  std::vector<Stroke> strokes;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector2d at(x(rng), y(rng));
+    strokes.push_back({{at, at + Eigen::Vector2d(d(rng), d(rng))}});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const OrderedStrokes ordered = orderStrokes(strokes);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("ordering 20,000 strokes: %.2f s, pen-up travel %.1f m in the input order, %.1f m ordered\n",
+              seconds, ordered.pen_up_before, ordered.pen_up_after);
+  ASSERT_EQ(ordered.strokes.size(), strokes.size());
+  EXPECT_LE(ordered.pen_up_after, ordered.pen_up_before);
+  // Nearest neighbour on n uniform points travels about 0.92 sqrt(n A);
+  // random order about 0.52 sqrt(A) per hop.
+  EXPECT_LT(ordered.pen_up_after, 0.1 * ordered.pen_up_before);
+  // Every stroke once, in one direction or the other.
+  std::map<std::pair<double, double>, int> ends;
+  for (const Stroke& stroke : strokes) {
+    const Eigen::Vector2d& a = stroke.points.front();
+    const Eigen::Vector2d& b = stroke.points.back();
+    ++ends[std::min(std::make_pair(a.x(), a.y()), std::make_pair(b.x(), b.y()))];
+  }
+  for (const Stroke& stroke : ordered.strokes) {
+    ASSERT_EQ(stroke.points.size(), 2u);
+    const Eigen::Vector2d& a = stroke.points.front();
+    const Eigen::Vector2d& b = stroke.points.back();
+    EXPECT_EQ(--ends[std::min(std::make_pair(a.x(), a.y()), std::make_pair(b.x(), b.y()))], 0);
+  }
+  EXPECT_NEAR(penDownLength(ordered.strokes), penDownLength(strokes), 1e-9);
 }
 
 TEST(StrokeFiles, JsonRoundTripInMillimetres) {
