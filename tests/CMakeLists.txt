@@ -101,6 +101,22 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
   baxter_expect(run_errors.bad_field 1 "planning.max_speed: 'fast' is not a number"
                 run ${fixtures}/bad_field.yaml --out ${out}/x)
 
+  # The strokes command's refusals of numbers out of range and drawings off
+  # the sheet: one line each, before any work.
+  baxter_expect(strokes_errors.centre_not_a_number 1 "--center nan,0: give X,Y in millimetres"
+                strokes shape:smiley --center nan,0 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.scale_beyond_range 1 "--mm-per-px 1e\\+308: not a finite number"
+                strokes shape:smiley --mm-per-px 1e308 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.circle_beyond_range 1 "shape:circle:1e308: the size \"1e308\" is not a positive number"
+                strokes shape:circle:1e308 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.rectangle_not_a_number 1 "shape:rectangle:infx10: the size must be WxH"
+                strokes shape:rectangle:infx10 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.circle_larger_than_the_sheet 1
+                "shape:circle:1000: the drawing \\(1000.0 x 1000.0 mm\\) is larger than the sheet \\(420.0 x 297.0 mm\\)"
+                strokes shape:circle:1000 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.drawing_off_the_sheet 1 "shape:circle:100: the drawing .* reaches off the sheet"
+                strokes shape:circle:100 --center 200,0 --out ${out}/strokes_bad)
+
   # Tic-tac-toe end to end: a scripted person who loses to minimax (the
   # game test derives the same script from the game's logic), and the
   # command's refusals.

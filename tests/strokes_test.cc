@@ -2,6 +2,7 @@
 // contours), the built-in shapes, their order, the files the planner writes
 // and the `baxter-draw strokes` command's answers to bad input.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "planning/stroke_extraction.h"
 #include "planning/stroke_files.h"
 #include "planning/stroke_order.h"
+#include "planning/stroke_plan.h"
 
 namespace baxter {
 namespace {
@@ -306,6 +308,140 @@ TEST(StrokeExtraction, LargeImagesAreReducedAndKeepThinLines) {
   EXPECT_TRUE(line_found && circle_found);
 }
 
+std::string errorOf(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(StrokeExtraction, ImagesTooLargeOrNotLineDrawingsAreRefused) {
+  EXPECT_EQ(errorOf([] { extractStrokes(cv::Mat(10, 8001, CV_8UC1, cv::Scalar(255)), {}, "wide.png"); }),
+            "wide.png: the image of 8001 x 10 px is larger than 8000 px a side or 40 Mpx; reduce it first");
+  // Before decoding: a PNG header that claims 100,000 x 100,000 pixels.
+  std::vector<unsigned char> png{0x89, 'P', 'N', 'G',  '\r', '\n', 0x1A, '\n', 0,    0, 0, 13, 'I', 'H', 'D',
+                                 'R',  0,   1,   0x86, 0xA0, 0,    1,    0x86, 0xA0, 8, 0, 0,  0,   0};
+  EXPECT_EQ(
+      errorOf([&] { extractStrokesFromBytes(png, {}, "huge.png"); }),
+      "huge.png: the image of 100000 x 100000 px is larger than 8000 px a side or 40 Mpx; reduce it first");
+  // All black would become one line around the page.
+  EXPECT_EQ(errorOf([] { extractStrokes(cv::Mat(300, 400, CV_8UC1, cv::Scalar(0)), {}, "black.png"); }),
+            "black.png: 100 % of the image is darker than the threshold (at most 50 %): this is not a line "
+            "drawing");
+  StrokeExtractionConfig nan_spur;
+  nan_spur.spur_length_px = std::nan("");
+  cv::Mat line = whitePage();
+  cv::line(line, {10, 10}, {100, 10}, 0, 3);
+  EXPECT_EQ(
+      errorOf([&] { extractStrokes(line, nan_spur, "line.png"); }).rfind("line.png: spur_length_px must", 0),
+      0u);
+}
+
+TEST(StrokePlan, NoiseAndFoldersAndFifosAreRefused) {
+  const std::string folder = scratchFolder("plan_inputs");
+  // Noise: a photograph's grain becomes thousands of strokes and hours of
+  // drawing; refused after tracing, before ordering and timing.
+  cv::Mat noise(700, 1000, CV_8UC1);
+  cv::randu(noise, 0, 256);
+  const std::string noise_path = folder + "/noise.png";
+  ASSERT_TRUE(cv::imwrite(noise_path, noise));
+  const std::string noisy = errorOf([&] { planStrokes(noise_path, {}); });
+  EXPECT_EQ(noisy.rfind(noise_path + ": ", 0), 0u) << noisy;
+  EXPECT_NE(noisy.find(" strokes are more than the 5000 a line drawing needs (a photograph or noise?); "
+                       "allow_long_plans (strokes --allow-long) plans it anyway"),
+            std::string::npos)
+      << noisy;
+  std::filesystem::create_directories(folder + "/drawing.png");
+  EXPECT_EQ(errorOf([&] { planStrokes(folder + "/drawing.png", {}); }),
+            folder + "/drawing.png: is a folder, not a image file");
+  std::filesystem::create_directories(folder + "/drawing.svg");
+  EXPECT_EQ(errorOf([&] { planStrokes(folder + "/drawing.svg", {}); }),
+            folder + "/drawing.svg: is a folder, not a SVG drawing file");
+  // A FIFO would block the reader until someone writes to it.
+  const std::string fifo = folder + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf([&] { planStrokes(fifo, {}); }).rfind(fifo + ": is not a regular file", 0), 0u);
+  const std::string svg_fifo = folder + "/fifo.svg";
+  ASSERT_EQ(::mkfifo(svg_fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf([&] { planStrokes(svg_fifo, {}); }).rfind(svg_fifo + ": is not a regular file", 0), 0u);
+}
+
+TEST(StrokePlan, DrawingsMustLieOnTheSheet) {
+  EXPECT_EQ(
+      errorOf([] { planStrokes("shape:circle:1000", {}); }),
+      "shape:circle:1000: the drawing (1000.0 x 1000.0 mm) is larger than the sheet (420.0 x 297.0 mm); "
+      "give a smaller size");
+  StrokePlanConfig off;
+  off.centre = {0.2, 0.0};
+  EXPECT_EQ(
+      errorOf([&] { planStrokes("shape:circle:100", off); }),
+      "shape:circle:100: the drawing (100.0 x 100.0 mm, (150.0, -50.0) mm to (250.0, 50.0) mm) reaches off "
+      "the sheet (420.0 x 297.0 mm, (-210.0, -148.5) mm to (210.0, 148.5) mm); move its centre");
+  // An SVG at its own size: a circle of 100,000 CSS pixels (26 m) would
+  // once have been timed into gigabytes of samples.
+  const std::string path = scratchFolder("sheet") + "/big.svg";
+  writeTextFileAtomically(
+      path, "<svg xmlns=\"http://www.w3.org/2000/svg\"><circle cx=\"0\" cy=\"0\" r=\"1e5\"/></svg>");
+  EXPECT_EQ(errorOf([&] { planStrokes(path, {}); }),
+            path +
+                ": the drawing (52916.7 x 52916.7 mm) is larger than the sheet (420.0 x 297.0 mm); give a "
+                "smaller size");
+  // The thesis's shapes fit.
+  for (const std::string shape :
+       {"shape:rectangle", "shape:rectangle:210x210", "shape:smiley", "shape:board"}) {
+    EXPECT_NO_THROW(planStrokes(shape, {})) << shape;
+  }
+}
+
+TEST(StrokePlan, NumbersAreCheckedWhereTheyAreRead) {
+  StrokePlanConfig centre;
+  centre.centre = {std::nan(""), 0.0};
+  EXPECT_EQ(errorOf([&] { planStrokes("shape:smiley", centre); }),
+            "shape:smiley: the centre must be within 1000 mm of the sheet's, not (nan, 0.0) mm");
+  StrokePlanConfig scale;
+  scale.metres_per_pixel = 1e305;
+  EXPECT_EQ(
+      errorOf([&] { planStrokes("drawing.png", scale); }),
+      "drawing.png: the scale must be a positive number of at most 1 m per pixel, not 1e+305 m per pixel");
+  StrokePlanConfig fit;
+  fit.fit_size = {std::numeric_limits<double>::infinity(), 0.0};
+  EXPECT_EQ(errorOf([&] { planStrokes("drawing.svg", fit); }),
+            "drawing.svg: the size to fit must be between 0 and 10000 mm, not inf x 0.0 mm");
+  StrokePlanConfig tolerance;
+  tolerance.svg_tolerance = 0.0;
+  EXPECT_EQ(errorOf([&] { planStrokes("drawing.svg", tolerance); }),
+            "drawing.svg: the SVG tolerance must be between 0.001 and 10 mm, not 0 mm");
+  StrokePlanConfig speed;
+  speed.timing.max_drawing_speed = std::nan("");
+  EXPECT_EQ(errorOf([&] { planStrokes("shape:smiley", speed); }),
+            "stroke timing: max_drawing_speed must be positive, not nan");
+}
+
+TEST(StrokePlan, LongPlansAreRefusedUnlessAllowed) {
+  StrokePlanConfig few;
+  few.max_strokes = 3;
+  EXPECT_EQ(errorOf([&] { planStrokes("shape:smiley", few); }),
+            "shape:smiley: 4 strokes are more than the 3 a line drawing needs (a photograph or noise?); "
+            "allow_long_plans (strokes --allow-long) plans it anyway");
+  few.allow_long_plans = true;
+  EXPECT_EQ(planStrokes("shape:smiley", few).strokes.size(), 4u);
+  StrokePlanConfig quick;
+  quick.max_plan_duration = 10.0;  // s; the smiley takes 26 s
+  EXPECT_EQ(
+      errorOf([&] { planStrokes("shape:smiley", quick); }),
+      "shape:smiley: the drawing would take at least 19 s (4 strokes, 873.3 mm pen down), more than the "
+      "10 s allowed; allow_long_plans (strokes --allow-long) plans it anyway");
+  quick.allow_long_plans = true;
+  EXPECT_GT(planStrokes("shape:smiley", quick).figures.duration, 20.0);
+  // The estimate is a lower bound; the timed duration is held to it too.
+  quick.allow_long_plans = false;
+  quick.max_plan_duration = 24.0;
+  EXPECT_NE(errorOf([&] { planStrokes("shape:smiley", quick); }).find("the drawing would take 26 s"),
+            std::string::npos);
+}
+
 TEST(StrokeShapes, RectangleFromTheUpperLeftCornerClockwise) {
   const std::vector<Stroke> strokes = rectangleShape(0.30, 0.15, {0.01, 0.02});
   ASSERT_EQ(strokes.size(), 1u);
@@ -381,8 +517,10 @@ TEST(StrokeShapes, SpecsAndTheirErrors) {
   EXPECT_NEAR((strokeBounds(mark).centre() - Eigen::Vector2d(0.05, -0.05)).norm(), 0, 1e-6);
   EXPECT_NEAR(strokeBounds(mark).size().x(), 0.03, 1e-6);
   EXPECT_EQ(shapeFromSpec("shape:circle_mark:30").size(), 1u);
-  for (const std::string bad : {"shape:rectangle:300", "shape:circle:-5", "shape:circle:abc", "shape:star",
-                                "shape:cross@4,1", "shape:board@1,1"}) {
+  for (const std::string bad :
+       {"shape:rectangle:300", "shape:circle:-5", "shape:circle:abc", "shape:star", "shape:cross@4,1",
+        "shape:board@1,1", "shape:circle:1e308", "shape:circle:1e7", "shape:smiley:inf",
+        "shape:rectangle:nanx10", "shape:rectangle:infx10", "shape:board:nan"}) {
     try {
       shapeFromSpec(bad);
       ADD_FAILURE() << bad << " was accepted";
@@ -597,6 +735,11 @@ TEST(StrokeFiles, JsonRoundTripInMillimetres) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "bad.json: strokes[0].points holds [3], not [x_mm, y_mm]");
   }
+}
+
+TEST(StrokeFiles, JsonNeverHoldsNull) {
+  const std::vector<Stroke> strokes{{{{0.0, 0.0}, {std::nan(""), 0.01}}}};
+  EXPECT_EQ(errorOf([&] { strokesJson(strokes); }), "strokes.json: a point is not a finite number");
 }
 
 TEST(StrokeFiles, PreviewShowsPenDownAndPenUp) {

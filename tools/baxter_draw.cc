@@ -63,6 +63,7 @@ struct StrokesOptions {
   double corner_mm = 0.25;
   double tolerance_mm = 0.05;
   double spur_px = 0.0;
+  bool allow_long = false;  // more strokes or a longer drawing than the planner's bounds
 };
 
 std::string millimetres(double metres) {
@@ -73,19 +74,33 @@ std::string millimetres(double metres) {
 
 baxter::StrokePlanConfig planConfig(const StrokesOptions& o) {
   baxter::StrokePlanConfig config;
+  // The planner checks the ranges; a NaN or infinity is a typing error here.
+  const std::pair<const char*, double> numbers[] = {
+      {"--mm-per-px", o.mm_per_px}, {"--speed", o.speed_mm_s}, {"--acceleration", o.acceleration_mm_s2},
+      {"--hover", o.hover_mm},      {"--corner", o.corner_mm}, {"--tolerance", o.tolerance_mm},
+      {"--spur-px", o.spur_px}};
+  for (const auto& [option, value] : numbers) {
+    if (!std::isfinite(value) || std::abs(value) > 1e9) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", value);
+      throw std::runtime_error(std::string(option) + " " + text + ": not a finite number of a sane size");
+    }
+  }
   config.metres_per_pixel = o.mm_per_px / 1000.0;
   if (!o.size.empty()) {
     double width = 0, height = 0;
     char extra = 0;
     const int read = std::sscanf(o.size.c_str(), "%lfx%lf%c", &width, &height, &extra);
-    if (!(read == 1 || read == 2) || !(width > 0) || (read == 2 && !(height > 0))) {
+    if (!(read == 1 || read == 2) || !(width > 0) || !std::isfinite(width) ||
+        (read == 2 && (!(height > 0) || !std::isfinite(height)))) {
       throw std::runtime_error("--size " + o.size + ": give W or WxH in millimetres, e.g. --size 200x150");
     }
     config.fit_size = Eigen::Vector2d(width, read == 2 ? height : 0.0) / 1000.0;
   }
   double x = 0, y = 0;
   char extra = 0;
-  if (std::sscanf(o.centre.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2) {
+  if (std::sscanf(o.centre.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2 || !std::isfinite(x) ||
+      !std::isfinite(y)) {
     throw std::runtime_error("--center " + o.centre + ": give X,Y in millimetres, e.g. --center 0,-20");
   }
   config.centre = Eigen::Vector2d(x, y) / 1000.0;
@@ -104,6 +119,7 @@ baxter::StrokePlanConfig planConfig(const StrokesOptions& o) {
   config.timing.hover_height = o.hover_mm / 1000.0;
   config.timing.landing_height = std::min(config.timing.landing_height, config.timing.hover_height);
   config.timing.corner_deviation = o.corner_mm / 1000.0;
+  config.allow_long_plans = o.allow_long;
   return config;
 }
 
@@ -199,6 +215,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   strokes->add_option("--tolerance", so.tolerance_mm, "mm, SVG curves flattened within this")
       ->capture_default_str();
+  strokes->add_flag("--allow-long", so.allow_long,
+                    "plan more than 5000 strokes or a drawing of over an hour");
 
   baxter::RunOptions ro;
   int seed = 0;

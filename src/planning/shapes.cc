@@ -32,9 +32,15 @@ Stroke arc(const Eigen::Vector2d& centre, double radius, double from, double to,
   return stroke;
 }
 
+// Beyond kMaxShapeMillimetres no shape fits a sheet, and its chord count
+// would grow without bound.
 void requirePositive(double value, const std::string& what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::runtime_error(what + " must be positive, not " + std::to_string(value));
+  if (!(value > 0.0) || !(value <= kMaxShapeMillimetres / 1000.0)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    throw std::runtime_error(what + " must be positive and at most " +
+                             std::to_string(static_cast<int>(kMaxShapeMillimetres / 1000.0)) + " m, not " +
+                             text);
   }
 }
 
@@ -137,14 +143,16 @@ std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d
     if (size.empty()) return fallback / 1000.0;
     char* end = nullptr;
     const double value = std::strtod(size.c_str(), &end);
-    if (end == size.c_str() || *end != '\0' || !(value > 0) || !std::isfinite(value)) {
-      throw fail("the size \"" + size + "\" is not a positive number of millimetres");
+    if (end == size.c_str() || *end != '\0' || !(value > 0) || !(value <= kMaxShapeMillimetres)) {
+      throw fail("the size \"" + size + "\" is not a positive number of millimetres up to " +
+                 std::to_string(static_cast<int>(kMaxShapeMillimetres)));
     }
     return value / 1000.0;
   };
   if (row > 0 && name != "cross" && name != "circle-mark")
     throw fail("only cross and circle-mark go in a cell");
   if (row > 0 && !size.empty()) throw fail("a mark in a cell takes its size from the cell");
+  if (!centre.allFinite()) throw fail("the centre is not a finite point");
   TicTacToeBoard board;
   board.centre = centre;
   if (name == "rectangle") {
@@ -152,8 +160,9 @@ std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d
     if (!size.empty()) {
       char extra = 0;
       if (std::sscanf(size.c_str(), "%lfx%lf%c", &width, &height, &extra) != 2 || !(width > 0) ||
-          !(height > 0)) {
-        throw fail("the size must be WxH in millimetres, e.g. shape:rectangle:300x150");
+          !(height > 0) || !(width <= kMaxShapeMillimetres) || !(height <= kMaxShapeMillimetres)) {
+        throw fail("the size must be WxH in millimetres, each positive and up to " +
+                   std::to_string(static_cast<int>(kMaxShapeMillimetres)) + ", e.g. shape:rectangle:300x150");
       }
     }
     return rectangleShape(width / 1000.0, height / 1000.0, centre);

@@ -16,6 +16,9 @@ namespace baxter {
 // Largest distance, m, of a polyline chord from the true arc in the shapes.
 constexpr double kShapeArcTolerance = 1e-5;
 
+// The largest size of a shape, mm: ten metres, far beyond any sheet.
+constexpr double kMaxShapeMillimetres = 10000.0;
+
 // A width x height rectangle, one closed stroke from the upper-left corner,
 // clockwise.
 std::vector<Stroke> rectangleShape(double width, double height,

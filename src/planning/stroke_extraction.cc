@@ -5,7 +5,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
@@ -13,8 +15,59 @@
 #include <opencv2/ximgproc.hpp>
 #include <stdexcept>
 
+#include "io/text_file.h"
+
 namespace baxter {
 namespace {
+
+// The size an image's header tells, for PNG, JPEG and BMP; zero when the
+// format is another or the header is cut.
+cv::Size headerSize(const std::vector<unsigned char>& b) {
+  auto be32 = [&](size_t i) {
+    return static_cast<long>(b[i]) << 24 | static_cast<long>(b[i + 1]) << 16 | b[i + 2] << 8 | b[i + 3];
+  };
+  auto le32 = [&](size_t i) {
+    return static_cast<long>(b[i + 3]) << 24 | static_cast<long>(b[i + 2]) << 16 | b[i + 1] << 8 | b[i];
+  };
+  auto clamp = [](long v) { return static_cast<int>(std::min(std::abs(v), 1L << 30)); };
+  if (b.size() >= 24 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') {
+    return {clamp(be32(16)), clamp(be32(20))};
+  }
+  if (b.size() >= 26 && b[0] == 'B' && b[1] == 'M') return {clamp(le32(18)), clamp(le32(22))};
+  if (b.size() >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
+    // JPEG: segments by their lengths up to a start of frame (SOF0 to SOF15
+    // but DHT, JPG and DAC).
+    size_t i = 2;
+    while (i + 9 < b.size()) {
+      if (b[i] != 0xFF) break;
+      const unsigned char marker = b[i + 1];
+      if (marker == 0xFF) {
+        ++i;
+        continue;
+      }
+      if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+        return {b[i + 7] << 8 | b[i + 8], b[i + 5] << 8 | b[i + 6]};
+      }
+      const size_t length = static_cast<size_t>(b[i + 2] << 8 | b[i + 3]);
+      if (length < 2) break;
+      i += 2 + length;
+    }
+  }
+  return {0, 0};
+}
+
+void requireImageSize(const cv::Size& size, const StrokeExtractionConfig& config,
+                      const std::string& source_name) {
+  if (size.width > config.max_image_side || size.height > config.max_image_side ||
+      static_cast<double>(size.width) * size.height > static_cast<double>(config.max_input_pixels)) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%.0f", config.max_input_pixels / 1e6);
+    throw std::runtime_error(source_name + ": the image of " + std::to_string(size.width) + " x " +
+                             std::to_string(size.height) + " px is larger than " +
+                             std::to_string(config.max_image_side) + " px a side or " + bound +
+                             " Mpx; reduce it first");
+  }
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -723,6 +776,21 @@ RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig&
     throw std::runtime_error(source_name + ": the threshold must be a grey level in 0..255, not " +
                              std::to_string(config.threshold));
   }
+  const std::pair<const char*, double> lengths[] = {{"spur_length_px", config.spur_length_px},
+                                                    {"speck_length_px", config.speck_length_px},
+                                                    {"junction_merge_px", config.junction_merge_px},
+                                                    {"simplify_tolerance_px", config.simplify_tolerance_px}};
+  for (const auto& [field, value] : lengths) {
+    if (!std::isfinite(value) || std::abs(value) > 1e6) {
+      throw std::runtime_error(source_name + ": " + field + " must be a number of pixels, not " +
+                               std::to_string(value));
+    }
+  }
+  if (config.max_image_pixels < 1) {
+    throw std::runtime_error(source_name + ": max_image_pixels must be positive, not " +
+                             std::to_string(config.max_image_pixels));
+  }
+  requireImageSize(image.size(), config, source_name);
   RasterStrokes result;
   result.image_size = image.size();
   auto start = Clock::now();
@@ -734,9 +802,17 @@ RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig&
   }
   cv::Mat binary;
   cv::threshold(grey, binary, config.threshold, 255, cv::THRESH_BINARY_INV);
-  if (cv::countNonZero(binary) == 0) {
+  const int ink = cv::countNonZero(binary);
+  if (ink == 0) {
     throw std::runtime_error(source_name + ": no pixel is darker than the threshold " +
                              std::to_string(config.threshold) + ", so there is nothing to draw");
+  }
+  const double ink_fraction = static_cast<double>(ink) / static_cast<double>(binary.total());
+  if (!(ink_fraction <= config.max_ink_fraction)) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.0f %% of the image is darker than the threshold (at most %.0f %%)",
+                  100 * ink_fraction, 100 * config.max_ink_fraction);
+    throw std::runtime_error(source_name + ": " + text + ": this is not a line drawing");
   }
   double scale = 1.0;  // input pixels per processed pixel
   if (static_cast<double>(binary.total()) > static_cast<double>(config.max_image_pixels)) {
@@ -801,18 +877,34 @@ RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig&
   return result;
 }
 
+RasterStrokes extractStrokesFromBytes(const std::vector<unsigned char>& bytes,
+                                      const StrokeExtractionConfig& config, const std::string& source_name) {
+  if (bytes.empty()) throw std::runtime_error(source_name + ": the image file is empty");
+  requireImageSize(headerSize(bytes), config, source_name);
+  cv::Mat image;
+  try {
+    image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    image.release();  // OpenCV's own size limits and broken files
+  }
+  if (image.empty()) {
+    throw std::runtime_error(source_name + ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, ...)");
+  }
+  return extractStrokes(image, config, source_name);
+}
+
 RasterStrokes extractStrokesFromFile(const std::string& path, const StrokeExtractionConfig& config) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
+  try {
+    requireRegularFile(path, "image", kMaxImageFileBytes);
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("no such") == std::string::npos) throw;
     throw std::runtime_error(path + ": cannot read the image (no such file)");
   }
-  if (std::filesystem::file_size(path, error) == 0)
-    throw std::runtime_error(path + ": the image file is empty");
-  const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) {
-    throw std::runtime_error(path + ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, ...)");
-  }
-  return extractStrokes(image, config, path);
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw std::runtime_error(path + ": cannot read the image");
+  return extractStrokesFromBytes(bytes, config, path);
 }
 
 std::vector<Stroke> pixelStrokesToSheet(const RasterStrokes& raster, double metres_per_pixel,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -41,7 +42,18 @@ struct StrokeExtractionConfig {
   // Larger images are reduced to this many pixels before thinning; the
   // reduction keeps every line (a pixel is dark if any pixel it covers is).
   long max_image_pixels = 2048L * 2048L;
+  // Larger inputs are refused before decoding when their header tells the
+  // size (PNG, JPEG, BMP), after it otherwise: a drawing needs far fewer
+  // pixels, and decoding more could take gigabytes.
+  int max_image_side = 8000;
+  long max_input_pixels = 40L * 1000L * 1000L;
+  // An image with more of its pixels dark than this is a photograph or a
+  // filled area, not lines (all black would become one line across it).
+  double max_ink_fraction = 0.5;
 };
+
+// The most bytes an image file may hold.
+constexpr std::uintmax_t kMaxImageFileBytes = 256u << 20;
 
 // The strokes of an image, in its pixel coordinates: u right, v down, the
 // centre of pixel (u, v) at integer (u, v).
@@ -58,13 +70,21 @@ struct RasterStrokes {
 };
 
 // The strokes of an image (grey or colour). Throws std::runtime_error naming
-// source_name when the image is empty or has no pixel darker than the
-// threshold.
+// source_name when the image is empty, larger than the config's bounds,
+// has no pixel darker than the threshold or too many, or a parameter is out
+// of range.
 RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig& config,
                              const std::string& source_name);
 
+// The same for an encoded image (a file's bytes); throws naming source_name
+// when the bytes are empty, not an image OpenCV can decode, or their header
+// tells a size beyond the config's bounds.
+RasterStrokes extractStrokesFromBytes(const std::vector<unsigned char>& bytes,
+                                      const StrokeExtractionConfig& config, const std::string& source_name);
+
 // The same for an image file; throws naming the path when the file is
-// missing, empty or not an image OpenCV can decode.
+// missing, not a regular file of at most kMaxImageFileBytes, empty or not
+// an image OpenCV can decode.
 RasterStrokes extractStrokesFromFile(const std::string& path, const StrokeExtractionConfig& config);
 
 // Pixel to sheet (the thesis's eq. 10): x = (u - (w - 1) / 2) r,

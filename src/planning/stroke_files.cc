@@ -21,6 +21,8 @@ std::string strokesJson(const std::vector<Stroke>& strokes) {
   for (const Stroke& stroke : strokes) {
     nlohmann::json points = nlohmann::json::array();
     for (const Eigen::Vector2d& p : stroke.points) {
+      // JSON has no NaN: nlohmann would write null, which no reader takes.
+      if (!p.allFinite()) throw std::runtime_error("strokes.json: a point is not a finite number");
       points.push_back({roundedMillimetres(p.x()), roundedMillimetres(p.y())});
     }
     list.push_back({{"points", points}});

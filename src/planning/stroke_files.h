@@ -15,6 +15,7 @@ namespace baxter {
 
 // {"strokes": [{"points": [[x_mm, y_mm], ...]}, ...]} in the sheet frame
 // (origin at the drawing zone's centre, x right, y down), millimetres.
+// Throws std::runtime_error on a point that is not finite.
 std::string strokesJson(const std::vector<Stroke>& strokes);
 
 // The strokes read back from strokesJson's text; throws naming source_name

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -21,6 +23,9 @@ std::string lowercase(std::string text) {
 }
 
 bool startsLikeSvg(const std::string& path) {
+  // Opening a FIFO would wait for a writer; the image reader refuses it.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return false;
   std::ifstream in(path, std::ios::binary);
   std::string head(512, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -36,6 +41,58 @@ std::string millimetres(double metres) {
   std::snprintf(text, sizeof text, "%.1f", metres * 1000.0);
   return text;
 }
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+std::string point(const Eigen::Vector2d& metres) {
+  return "(" + millimetres(metres.x()) + ", " + millimetres(metres.y()) + ") mm";
+}
+
+// Numbers far outside these ranges are typing errors, and would make the
+// stages below allocate without bound.
+void validatePlanConfig(const std::string& input, const StrokePlanConfig& config) {
+  if (!config.centre.allFinite() || config.centre.cwiseAbs().maxCoeff() > 1.0) {
+    throw std::runtime_error(input + ": the centre must be within 1000 mm of the sheet's, not " +
+                             point(config.centre));
+  }
+  if (config.metres_per_pixel != 0.0 && !(config.metres_per_pixel > 0.0 && config.metres_per_pixel <= 1.0)) {
+    throw std::runtime_error(input + ": the scale must be a positive number of at most 1 m per pixel, not " +
+                             number(config.metres_per_pixel) + " m per pixel");
+  }
+  for (const Eigen::Vector2d& size : {config.fit_size, config.default_fit_size}) {
+    if (!size.allFinite() || size.minCoeff() < 0.0 || size.maxCoeff() > 10.0) {
+      throw std::runtime_error(input + ": the size to fit must be between 0 and 10000 mm, not " +
+                               millimetres(size.x()) + " x " + millimetres(size.y()) + " mm");
+    }
+  }
+  if (!(config.svg_tolerance >= 1e-6 && config.svg_tolerance <= 1e-2)) {
+    throw std::runtime_error(input + ": the SVG tolerance must be between 0.001 and 10 mm, not " +
+                             number(config.svg_tolerance * 1000.0) + " mm");
+  }
+  if (!(config.max_plan_duration > 0.0) || config.max_strokes < 1) {
+    throw std::runtime_error(input + ": the plan's bounds must be positive, not " +
+                             std::to_string(config.max_strokes) + " strokes and " +
+                             number(config.max_plan_duration) + " s");
+  }
+}
+
+std::string hours(double seconds) {
+  char text[32];
+  if (seconds < 60) {
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  } else if (seconds < 3600) {
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  }
+  return text;
+}
+
+const char* const kAllowLong = "; allow_long_plans (strokes --allow-long) plans it anyway";
 
 std::vector<Stroke> pixelStrokes(const RasterStrokes& raster) {
   std::vector<Stroke> strokes;
@@ -54,6 +111,7 @@ StrokeInputKind strokeInputKind(const std::string& input) {
 
 StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config) {
   validateTimingConfig(config.timing);
+  validatePlanConfig(input, config);
   const bool scale_given = config.metres_per_pixel != 0.0;
   const bool fit_given = config.fit_size.x() != 0.0 || config.fit_size.y() != 0.0;
   if (scale_given && !(config.metres_per_pixel > 0.0)) {
@@ -127,6 +185,32 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
     }
   }
 
+  for (const Stroke& stroke : strokes) {
+    for (const Eigen::Vector2d& p : stroke.points) {
+      if (!p.allFinite()) throw std::runtime_error(input + ": the drawing has a point that is not a number");
+    }
+  }
+  // On the paper, the sheet frame's origin at its centre.
+  const StrokeBounds placed = strokeBounds(strokes);
+  const Eigen::Vector2d sheet(config.sheet.width, config.sheet.height);
+  const std::string sheet_size = millimetres(sheet.x()) + " x " + millimetres(sheet.y()) + " mm";
+  const std::string drawing_size =
+      millimetres(placed.size().x()) + " x " + millimetres(placed.size().y()) + " mm";
+  if ((placed.size().array() > sheet.array()).any()) {
+    throw std::runtime_error(input + ": the drawing (" + drawing_size + ") is larger than the sheet (" +
+                             sheet_size + "); give a smaller size");
+  }
+  if ((placed.min.array() < -sheet.array() / 2).any() || (placed.max.array() > sheet.array() / 2).any()) {
+    throw std::runtime_error(input + ": the drawing (" + drawing_size + ", " + point(placed.min) + " to " +
+                             point(placed.max) + ") reaches off the sheet (" + sheet_size + ", " +
+                             point(-sheet / 2) + " to " + point(sheet / 2) + "); move its centre");
+  }
+  if (!config.allow_long_plans && strokes.size() > static_cast<size_t>(config.max_strokes)) {
+    throw std::runtime_error(input + ": " + std::to_string(strokes.size()) + " strokes are more than the " +
+                             std::to_string(config.max_strokes) +
+                             " a line drawing needs (a photograph or noise?)" + kAllowLong);
+  }
+
   const bool reorder =
       config.ordering == StrokeOrdering::kShortestTravel ||
       (config.ordering == StrokeOrdering::kAutomatic && plan.kind != StrokeInputKind::kShape);
@@ -150,8 +234,21 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
                          " mm around the centre); a smaller size would keep the dots clean");
   }
 
+  // The drawing time is at least the pen's way at full speed, known before
+  // the timing allocates a sample per tick of it.
+  auto refuseLong = [&](double seconds, const char* how) {
+    if (config.allow_long_plans || seconds <= config.max_plan_duration) return;
+    throw std::runtime_error(input + ": the drawing would take " + how + hours(seconds) + " (" +
+                             std::to_string(plan.strokes.size()) + " strokes, " +
+                             millimetres(penDownLength(plan.strokes)) + " mm pen down), more than the " +
+                             hours(config.max_plan_duration) + " allowed" + kAllowLong);
+  };
+  refuseLong(penDownLength(plan.strokes) / config.timing.max_drawing_speed +
+                 plan.pen_up_travel / config.timing.pen_up_speed,
+             "at least ");
   plan.trajectory = timeStrokes(plan.strokes, config.timing);
   plan.figures = measureTrajectory(plan.trajectory);
+  refuseLong(plan.figures.duration, "");
   return plan;
 }
 

@@ -42,7 +42,13 @@ struct StrokePlanConfig {
   StrokeExtractionConfig extraction;
   StrokeOrdering ordering = StrokeOrdering::kAutomatic;
   StrokeTimingConfig timing;
-  SheetConfig sheet;  // for the check that the drawing stays clear of the dots
+  SheetConfig sheet;  // the drawing must lie on it, and is told when it covers the dots
+  // A plan of more strokes, or of a drawing time estimated longer, is
+  // refused unless allow_long_plans: such inputs are mostly photographs or
+  // noise, and their timing would take gigabytes.
+  int max_strokes = 5000;
+  double max_plan_duration = 3600.0;  // s
+  bool allow_long_plans = false;
 };
 
 // The result, with what is worth telling about it.
@@ -64,7 +70,10 @@ StrokeInputKind strokeInputKind(const std::string& input);
 
 // Runs the pipeline. Throws std::runtime_error with one line naming the
 // input and what is wrong: missing, empty or undecodable file, no dark
-// pixel, no path in an SVG, a bad shape, a bad size or timing parameter.
+// pixel, no path in an SVG, a bad shape, a bad size, centre or timing
+// parameter (every number finite and in range), a drawing larger than the
+// sheet or reaching off it, or, unless allow_long_plans, more than
+// max_strokes strokes or a drawing time over max_plan_duration.
 StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config);
 
 }  // namespace baxter
