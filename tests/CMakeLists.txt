@@ -7,6 +7,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The sanitizer build (tools/fuzz.sh): the whole core and everything on it
+# under AddressSanitizer and UndefinedBehaviorSanitizer, instrumented for
+# libFuzzer, and the fuzz targets of tests/fuzz/.
+option(BAXTER_FUZZ "Build with clang's sanitizers and the libFuzzer targets of tests/fuzz/" OFF)
+if(BAXTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BAXTER_FUZZ needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  target_compile_options(baxter_core PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                                            -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(baxter_core PUBLIC -fsanitize=address,undefined)
+  add_subdirectory(fuzz)
+endif()
+
+# The fuzz targets' entry points in an ordinary program that replays the
+# inputs that once crashed them (tests/fuzz/regressions/TARGET/), and the
+# seed inputs, in every build.
+foreach(target svg_fuzz image_fuzz scenario_fuzz)
+  add_executable(${target}_replay fuzz/${target}.cc fuzz/replay_main.cc)
+  target_link_libraries(${target}_replay PRIVATE baxter_core)
+  add_test(NAME fuzz_regressions.${target} COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+endforeach()
+set_tests_properties(fuzz_regressions.svg_fuzz PROPERTIES TIMEOUT 120)
+
 add_test(NAME src_isolation.no_backend_headers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
 # The check itself must catch an offending include.

@@ -1,0 +1,26 @@
+// libFuzzer target: the scenario loader on arbitrary bytes. loadScenario
+// reads a path (relative inputs are found beside it), so the bytes go to a
+// file of this process's own first.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "scenario/scenario.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const std::string path = "/tmp/baxter_scenario_fuzz_" + std::to_string(::getpid()) + ".yaml";
+  FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) return 0;
+  const bool written = std::fwrite(data, 1, size, file) == size;
+  std::fclose(file);
+  if (!written) return 0;
+  try {
+    baxter::loadScenario(path);
+  } catch (const std::exception&) {
+  }
+  return 0;
+}
