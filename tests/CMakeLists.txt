@@ -7,6 +7,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The sanitizer build (tools/fuzz.sh): the whole core and everything on it
+# under AddressSanitizer and UndefinedBehaviorSanitizer, instrumented for
+# libFuzzer, and the fuzz targets of tests/fuzz/.
+option(BAXTER_FUZZ "Build with clang's sanitizers and the libFuzzer targets of tests/fuzz/" OFF)
+if(BAXTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BAXTER_FUZZ needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  target_compile_options(baxter_core PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                                            -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(baxter_core PUBLIC -fsanitize=address,undefined)
+  add_subdirectory(fuzz)
+endif()
+
+# The fuzz targets' entry points in an ordinary program that replays the
+# inputs that once crashed them (tests/fuzz/regressions/TARGET/), and the
+# seed inputs, in every build.
+foreach(target svg_fuzz image_fuzz scenario_fuzz)
+  add_executable(${target}_replay fuzz/${target}.cc fuzz/replay_main.cc)
+  target_link_libraries(${target}_replay PRIVATE baxter_core)
+  add_test(NAME fuzz_regressions.${target} COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+endforeach()
+set_tests_properties(fuzz_regressions.svg_fuzz PROPERTIES TIMEOUT 120)
+
 add_test(NAME src_isolation.no_backend_headers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
 # The check itself must catch an offending include.
@@ -153,6 +177,22 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
                       --sim-seconds nan)
   baxter_bench_expect(cli_errors.bench_zero_seconds 1 "--sim-seconds: Value 0 not in range" --sim-seconds 0)
   baxter_bench_expect(cli_errors.bench_not_a_number 1 "--frames: Value x not in range" --frames x)
+
+  # The strokes command's refusals of numbers out of range and drawings off
+  # the sheet: one line each, before any work.
+  baxter_expect(strokes_errors.centre_not_a_number 1 "--center nan,0: give X,Y in millimetres"
+                strokes shape:smiley --center nan,0 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.scale_beyond_range 1 "--mm-per-px 1e\\+308: not a finite number"
+                strokes shape:smiley --mm-per-px 1e308 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.circle_beyond_range 1 "shape:circle:1e308: the size \"1e308\" is not a positive number"
+                strokes shape:circle:1e308 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.rectangle_not_a_number 1 "shape:rectangle:infx10: the size must be WxH"
+                strokes shape:rectangle:infx10 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.circle_larger_than_the_sheet 1
+                "shape:circle:1000: the drawing \\(1000.0 x 1000.0 mm\\) is larger than the sheet \\(420.0 x 297.0 mm\\)"
+                strokes shape:circle:1000 --out ${out}/strokes_bad)
+  baxter_expect(strokes_errors.drawing_off_the_sheet 1 "shape:circle:100: the drawing .* reaches off the sheet"
+                strokes shape:circle:100 --center 200,0 --out ${out}/strokes_bad)
 
   # Tic-tac-toe end to end: a scripted person who loses to minimax (the
   # game test derives the same script from the game's logic), and the
