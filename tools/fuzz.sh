@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 jobs=${1:-2}
 if ! command -v clang++ >/dev/null 2>&1 || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
   echo "fuzz.sh: installing clang and libclang-rt-14-dev" >&2
-  sudo apt-get install -y clang libclang-rt-14-dev
+  if [ "$(id -u)" -eq 0 ]; then apt-get install -y clang libclang-rt-14-dev; else sudo apt-get install -y clang libclang-rt-14-dev; fi
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DBAXTER_FUZZ=ON -DBAXTER_WITH_MUJOCO=OFF -DBAXTER_WITH_ROS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
