@@ -180,7 +180,7 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
 
   # The strokes command's refusals of numbers out of range and drawings off
   # the sheet: one line each, before any work.
-  baxter_expect(strokes_errors.centre_not_a_number 1 "--center nan,0: give X,Y in millimetres"
+  baxter_expect(strokes_errors.centre_not_a_number 1 "--center: .nan,0. is not X,Y in finite numbers"
                 strokes shape:smiley --center nan,0 --out ${out}/strokes_bad)
   baxter_expect(strokes_errors.scale_beyond_range 1 "--mm-per-px 1e\\+308: not a finite number"
                 strokes shape:smiley --mm-per-px 1e308 --out ${out}/strokes_bad)

@@ -16,6 +16,7 @@
 #include "draw_play.h"
 #include "draw_run.h"
 #include "io/interrupt.h"
+#include "io/result_folder.h"
 #include "session/drawing_run.h"
 
 #include "io/text_file.h"
@@ -28,7 +29,7 @@ namespace {
 // The strokes command's options as typed, millimetres and mm/s.
 struct StrokesOptions {
   std::string input;
-  std::string out_dir = "out";
+  std::string out_dir = "out/strokes";
   double mm_per_px = 0.0;
   std::string size;
   std::string centre = "0,0";
@@ -104,18 +105,16 @@ baxter::StrokePlanConfig planConfig(const StrokesOptions& o) {
 
 int runStrokes(const StrokesOptions& options) {
   const baxter::StrokePlanConfig config = planConfig(options);
+  baxter::checkResultTarget(options.out_dir);  // before any work
   const baxter::StrokePlan plan = baxter::planStrokes(options.input, config);
-  std::error_code error;
-  std::filesystem::create_directories(options.out_dir, error);
-  if (error) {
-    throw std::runtime_error(options.out_dir + ": cannot create the output folder (" + error.message() + ")");
-  }
-  const std::string json_path = options.out_dir + "/strokes.json";
-  const std::string svg_path = options.out_dir + "/strokes.svg";
-  const std::string preview_path = options.out_dir + "/preview.png";
-  baxter::writeTextFileAtomically(json_path, baxter::strokesJson(plan.strokes));
-  baxter::writeTextFileAtomically(svg_path, baxter::strokesSvg(plan.strokes, config.sheet));
-  baxter::writeImageAtomically(preview_path, baxter::renderPreview(plan.trajectory, config.sheet));
+  baxter::ResultFolder folder(options.out_dir);
+  baxter::writeTextFileAtomically(folder.path() + "/strokes.json", baxter::strokesJson(plan.strokes));
+  baxter::writeTextFileAtomically(folder.path() + "/strokes.svg", baxter::strokesSvg(plan.strokes, config.sheet));
+  baxter::writeImageAtomically(folder.path() + "/preview.png", baxter::renderPreview(plan.trajectory, config.sheet));
+  folder.finish();
+  const std::string json_path = folder.target() + "/strokes.json";
+  const std::string svg_path = folder.target() + "/strokes.svg";
+  const std::string preview_path = folder.target() + "/preview.png";
   for (const std::string& note : plan.notes) std::cout << "note: " << note << "\n";
   std::cout << options.input << ": " << plan.strokes.size() << " strokes, pen down "
             << millimetres(plan.figures.pen_down_length) << " mm, pen up "
@@ -138,7 +137,7 @@ int main(int argc, char** argv) {
   CLI::App app{"baxter-draw: Baxter drawing with a pen, in the twin or on the robot"};
   app.require_subcommand(1);
   CLI::App* camera = app.add_subcommand("camera", "Render the left hand camera's picture of the scene");
-  std::string out_dir = "out";
+  std::string out_dir = "out/camera";
   std::string pose = "drawing_ready";
   camera->add_option("--out", out_dir, "output folder")->capture_default_str();
   camera->add_option("--pose", pose, "named pose of models/poses.yaml")->capture_default_str();

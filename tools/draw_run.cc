@@ -203,17 +203,12 @@ RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir
   const std::string target = checkResultTarget(out_dir);
   RecordedRun record = readRecordedRun(bag_path);
   // The scenario as it was run, from the bag.
-  const fs::path scenario_file =
-      fs::temp_directory_path() / ("baxter-draw-report-" + std::to_string(getpid()) + ".yaml");
-  writeTextFileAtomically(scenario_file.string(), record.scenario_yaml);
   Scenario scenario;
   try {
-    scenario = loadScenario(scenario_file.string());
+    scenario = loadScenarioText(record.scenario_yaml, bag_path, fs::path(bag_path).parent_path().string());
   } catch (const std::exception& e) {
-    fs::remove(scenario_file);
     throw std::runtime_error(bag_path + ": the recorded scenario does not load: " + e.what());
   }
-  fs::remove(scenario_file);
   scenario.file = bag_path;
   const JointPoses poses = JointPoses::load(defaultPosesPath());
   DrawingSession::evaluate(record.result, record.trajectory, sessionConfig(scenario, poses));
