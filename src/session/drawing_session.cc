@@ -52,7 +52,6 @@ void DrawingSession::waitChecked() {
 DrawingSession::DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
                                const SimulationTruth* truth)
     : robot_(robot),
-      model_(model),
       config_(std::move(config)),
       truth_(truth),
       pen_chain_(model.armChain("base", "right_pen_tip")),

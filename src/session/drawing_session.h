@@ -112,7 +112,6 @@ class DrawingSession {
   void waitChecked();
 
   RobotBackend& robot_;
-  const RobotModel& model_;
   SessionConfig config_;
   const SimulationTruth* truth_;
   ArmChain pen_chain_;
