@@ -5,6 +5,9 @@
 // hand camera rendered on request.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include <future>
 #include <memory>
 #include <random>
@@ -63,9 +66,11 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   // The picture started last, once drawn (false before, and after it was
   // taken).
   bool takeLeftHandImage(CameraFrame& frame);
-  // Baxter's joint_command_timeout, s (non-positive values are ignored).
+  // Baxter's joint_command_timeout, s: non-positive, NaN and infinite
+  // values are ignored (the arm would never hold), longer ones than 5 s
+  // taken as 5 s, as the served twin does.
   void setCommandTimeout(double seconds) {
-    if (seconds > 0) config_.command_timeout = seconds;
+    if (seconds > 0 && std::isfinite(seconds)) config_.command_timeout = std::min(seconds, 5.0);
   }
 
   // Simulation only, for the game's simulated person: ink put on the paper
