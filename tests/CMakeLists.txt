@@ -29,7 +29,9 @@ foreach(target svg_fuzz image_fuzz scenario_fuzz)
   target_link_libraries(${target}_replay PRIVATE baxter_core)
   add_test(NAME fuzz_regressions.${target} COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
 endforeach()
-set_tests_properties(fuzz_regressions.svg_fuzz PROPERTIES TIMEOUT 120)
+# A hang is a failure too: yaml-cpp once never returned on a scenario.
+set_tests_properties(fuzz_regressions.svg_fuzz fuzz_regressions.image_fuzz fuzz_regressions.scenario_fuzz
+                     PROPERTIES TIMEOUT 60)
 
 add_test(NAME src_isolation.no_backend_headers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)

@@ -245,7 +245,40 @@ int secondDocumentLine(const std::string& text, const YAML::Node& first, const Y
 
 }  // namespace
 
+namespace {
+
+// yaml-cpp 0.7 never returns (its memory grows without end) on a document
+// whose first token is a flow entry ',' (found by the scenario fuzzer):
+// refused before the parser sees it. The line of the offence, 0 if none.
+int leadingFlowEntryLine(const std::string& text) {
+  std::istringstream lines(text);
+  int number = 0;
+  bool document_start = true;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
+    if (line.compare(first, 3, "---") == 0) {
+      document_start = true;
+      const size_t after = line.find_first_not_of(" \t\r", first + 3);
+      if (after == std::string::npos || line[after] == '#') continue;
+      if (line[after] == ',') return number;
+      document_start = false;
+      continue;
+    }
+    if (document_start && line[first] == ',') return number;
+    document_start = false;
+  }
+  return 0;
+}
+
+}  // namespace
+
 YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors) {
+  if (const int line = leadingFlowEntryLine(text)) {
+    throw std::runtime_error(name_for_errors + ":" + std::to_string(line) +
+                             ": not valid YAML: a document cannot start with ','");
+  }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

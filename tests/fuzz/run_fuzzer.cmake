@@ -12,7 +12,7 @@ foreach(seed IN LISTS seeds)
 endforeach()
 list(LENGTH seeds count)
 message(STATUS "${count} seed inputs")
-execute_process(COMMAND ${FUZZER} -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1
+execute_process(COMMAND ${FUZZER} -seed=1 -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1
                         -artifact_prefix=${WORK}/artifacts/ ${WORK}/corpus
                 RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
