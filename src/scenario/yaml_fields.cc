@@ -247,27 +247,36 @@ int secondDocumentLine(const std::string& text, const YAML::Node& first, const Y
 
 namespace {
 
-// yaml-cpp 0.7 never returns (its memory grows without end) on a document
-// whose first token is a flow entry ',' (found by the scenario fuzzer):
-// refused before the parser sees it. The line of the offence, 0 if none.
-int leadingFlowEntryLine(const std::string& text) {
-  std::istringstream lines(text);
-  int number = 0;
-  bool document_start = true;
-  for (std::string line; std::getline(lines, line);) {
-    ++number;
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
-    if (line.compare(first, 3, "---") == 0) {
-      document_start = true;
-      const size_t after = line.find_first_not_of(" \t\r", first + 3);
-      if (after == std::string::npos || line[after] == '#') continue;
-      if (line[after] == ',') return number;
-      document_start = false;
+// yaml-cpp 0.7 never returns (its memory grows without end) on a flow
+// entry ',' that begins a line outside any flow collection (found by the
+// scenario fuzzer): refused before the parser sees it. The line of the
+// offence, 0 if none. Quotes and comments are skipped; the depth of [ and {
+// is counted naively, which is enough for this check.
+int strayFlowEntryLine(const std::string& text) {
+  int number = 1, depth = 0;
+  bool line_start = true;
+  char quote = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++number;
+      line_start = true;
       continue;
     }
-    if (document_start && line[first] == ',') return number;
-    document_start = false;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (line_start && c == ',' && depth <= 0) return number;
+    line_start = false;
+    if (c == '"' || c == '\'') quote = c;
+    if (c == '[' || c == '{') ++depth;
+    if ((c == ']' || c == '}') && depth > 0) --depth;
   }
   return 0;
 }
@@ -275,9 +284,9 @@ int leadingFlowEntryLine(const std::string& text) {
 }  // namespace
 
 YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors) {
-  if (const int line = leadingFlowEntryLine(text)) {
+  if (const int line = strayFlowEntryLine(text)) {
     throw std::runtime_error(name_for_errors + ":" + std::to_string(line) +
-                             ": not valid YAML: a document cannot start with ','");
+                             ": not valid YAML: a line cannot start with ',' outside [ ] or { }");
   }
   std::vector<YAML::Node> documents;
   try {
