@@ -12,6 +12,7 @@
 
 #include "io/result_folder.h"
 #include "model/model_files.h"
+#include "planning/stroke_files.h"
 
 #ifdef BAXTER_HAVE_MUJOCO
 #include "mujoco_model.h"
@@ -171,13 +172,8 @@ void renderScenePictures(const std::string& out_dir, const std::string& pose) {
   ResultFolder folder(out_dir);
   TwinScene scene;
   scene.resetToPose(pose);
-  auto write = [](const std::string& path, const cv::Mat& image) {
-    const std::string partial = path + ".partial.png";
-    if (!cv::imwrite(partial, image)) throw std::runtime_error(path + ": cannot write the picture");
-    std::filesystem::rename(partial, path);
-  };
-  write(folder.path() + "/left_hand_camera.png", scene.renderLeftHandCamera());
-  write(folder.path() + "/overview.png", scene.renderOverview(960, 720));
+  writeImageAtomically(folder.path() + "/left_hand_camera.png", scene.renderLeftHandCamera());
+  writeImageAtomically(folder.path() + "/overview.png", scene.renderOverview(960, 720));
   folder.finish();
   const std::string camera_path = folder.target() + "/left_hand_camera.png";
   const std::string overview_path = folder.target() + "/overview.png";
