@@ -78,7 +78,7 @@ TEST(Scenario, TheEffectiveScenarioHasEveryDefaultAndReadsBackTheSame) {
   const std::string path =
       writeScenario("effective", "name: e\ninput: {kind: shape, shape: circle, diameter_mm: 120}\nseed: 7\n");
   const Scenario scenario = loadScenario(path);
-  EXPECT_EQ(scenario.input.shape, "circle");
+  EXPECT_EQ(scenario.input.shape, ShapeKind::kCircle);
   EXPECT_DOUBLE_EQ(scenario.input.diameter_mm, 120);
   EXPECT_EQ(scenario.twin.seed, 7u);
   const std::string text = effectiveScenarioText(scenario);

@@ -144,7 +144,7 @@ RunOutcome runScenario(const RunOptions& options) {
 
   BackendOptions backend_options;
   backend_options.twin = scenario.twin;
-  backend_options.control_period = scenario.twin.control_period;
+  backend_options.control_period = scenario.control_period;
   backend_options.master_uri = options.master_uri;
   backend_options.dry_run = options.dry_run;
   backend_options.yes = options.yes;

@@ -34,6 +34,18 @@ struct JointControllerGains {
   double link_integral_band = 0.005;
   // Torque mode: damping of the spring's deflection rate, N·m·s/rad.
   JointArray torque_mode_spring_damping{15, 15, 12, 12, 2, 2, 2};
+
+  // Every field, for scenarios (see scenario/yaml_fields.h for the archive).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.numbers("motor_stiffness", motor_stiffness, 0, 1e5);
+    a.numbers("motor_damping", motor_damping, 0, 1e4);
+    a.numbers("link_damping", link_damping, 0, 1e4);
+    a.number("link_integral_gain", link_integral_gain, 0, 100);
+    a.number("link_integral_limit", link_integral_limit, 0, 0.5);
+    a.number("link_integral_band", link_integral_band, 0, 0.5);
+    a.numbers("torque_mode_spring_damping", torque_mode_spring_damping, 0, 1e4);
+  }
 };
 
 // Ink from the felt tip into the paper texture.
@@ -42,6 +54,15 @@ struct InkConfig {
   double width_at_threshold = 0.001;   // m, stroke width at the threshold
   double width_at_full_force = 0.003;  // m
   double full_force = 8.0;             // N, force at which the width stops growing
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("force_threshold", force_threshold, 0.01, 50);
+    a.number("width_at_threshold", width_at_threshold, 0.0001, 0.02);
+    a.number("width_at_full_force", width_at_full_force, 0.0001, 0.02);
+    a.number("full_force", full_force, 0.02, 100);
+    a.check(full_force > force_threshold, "full_force", "must exceed force_threshold");
+  }
 };
 
 // Picture effects of the simulated camera, seeded.
@@ -49,6 +70,13 @@ struct CameraEffects {
   double noise_sigma = 0.0;  // grey levels (0-255) of Gaussian noise per pixel
   double blur_sigma = 0.0;   // px, Gaussian blur
   double exposure = 1.0;     // gain on the pixel values
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("noise_sigma", noise_sigma, 0, 50);
+    a.number("blur_sigma", blur_sigma, 0, 20);
+    a.number("exposure", exposure, 0.05, 5);
+  }
 };
 
 // Ways the twin differs from what the robot's software believes.
@@ -72,8 +100,25 @@ struct Perturbations {
   // Relative error of the robot's own mass model (its gravity compensation),
   // each link's mass scaled by 1 + e, e uniform in [-error, +error].
   double gravity_model_mass_error = 0.04;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.point("camera_offset_mm", camera_offset_mm, -50, 50);
+    a.point("camera_rotation_deg", camera_rotation_deg, -10, 10);
+    a.number("focal_length_scale", focal_length_scale, 0.8, 1.2);
+    a.number("principal_point_shift_x", principal_point_shift_x, -50, 50);
+    a.number("principal_point_shift_y", principal_point_shift_y, -50, 50);
+    a.number("spring_stiffness_scale", spring_stiffness_scale, 0.2, 5);
+    a.number("pen_friction", pen_friction, 0, 2);
+    a.number("effort_noise_sigma", effort_noise_sigma, 0, 5);
+    a.number("position_noise_sigma", position_noise_sigma, 0, 0.01);
+    a.number("gravity_model_mass_error", gravity_model_mass_error, 0, 0.5);
+  }
 };
 
+// Only the simulation has it: the robot's program is given a DrawingSetup
+// (scenario/scenario.h) and learns the rest by measuring. control_period and
+// initial_pose are the set-up's, copied in when a scenario is loaded.
 struct TwinConfig {
   SceneConfig scene;
   SeriesElasticConfig actuators;
@@ -87,6 +132,31 @@ struct TwinConfig {
   double position_speed_ratio = 0.3;           // Baxter's default set_speed_ratio
   std::string initial_pose = "drawing_ready";  // from models/poses.yaml
   std::uint64_t seed = 1;
+
+  // The fields a scenario's "twin" section holds (the scene, the
+  // perturbations and the seed have sections of their own: bindTwin).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("physics_timestep", physics_timestep, 1e-4, 0.001);
+    a.number("command_timeout", command_timeout, 0.01, 5);
+    a.number("position_speed_ratio", position_speed_ratio, 0, 1);
+    a.object("actuators", actuators);
+    a.object("joint_control", gains);
+    a.object("ink", ink);
+  }
 };
+
+// A TwinConfig as a scenario lays it out: "seed", "scene", "perturbations"
+// (with the camera's picture effects as "camera") and "twin" at the root.
+template <class Archive>
+void bindTwin(Archive& root, TwinConfig& twin) {
+  root.integer("seed", twin.seed, 0, std::uint64_t{1} << 30);
+  root.object("scene", twin.scene);
+  root.group("perturbations", [&](auto& p) {
+    twin.perturbations.serialize(p);
+    p.object("camera", twin.camera_effects);
+  });
+  root.object("twin", twin);
+}
 
 }  // namespace baxter

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 
 namespace baxter {
 
@@ -21,6 +22,13 @@ enum class ControllerType {
   kJointTorque,  // the thesis's joint-space torque controller (eq. 27)
   kImpedance,    // operational-space impedance with a contact force loop (the thesis's future work)
 };
+
+// The names scenarios write.
+inline constexpr std::pair<ControllerType, const char*> kControllerTypeNames[] = {
+    {ControllerType::kPosition, "position"},
+    {ControllerType::kVelocity, "velocity"},
+    {ControllerType::kJointTorque, "torque"},
+    {ControllerType::kImpedance, "impedance"}};
 
 // "position", "velocity", "torque" or "impedance", as scenarios write them.
 const char* controllerTypeName(ControllerType type);
@@ -57,6 +65,23 @@ struct InverseKinematicsConfig {
   // than unreachable_distance from the target for unreachable_time.
   double unreachable_distance = 0.02;  // m
   double unreachable_time = 0.3;       // s
+
+  // Every field, for scenarios (see scenario/yaml_fields.h for the archive).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("position_gain", position_gain, 0, 1e4);
+    a.number("orientation_gain", orientation_gain, 0, 1e4);
+    a.boolean("exact_orientation_priority", exact_orientation_priority);
+    a.number("max_joint_speed", max_joint_speed, 0.01, 4.0);
+    a.number("damping", damping, 0, 1);
+    a.number("singular_damping", singular_damping, 0, 1);
+    a.number("singular_value_threshold", singular_value_threshold, 0, 1);
+    a.number("joint_limit_margin", joint_limit_margin, 0, 0.5);
+    a.number("joint_limit_zone", joint_limit_zone, 0, 1.5);
+    a.number("joint_limit_speed", joint_limit_speed, 0, 4.0);
+    a.number("unreachable_distance", unreachable_distance, 0.001, 1.0);
+    a.number("unreachable_time", unreachable_time, 0.01, 60);
+  }
 };
 
 // Checks every controller runs around its law.
@@ -72,6 +97,15 @@ struct SafetyConfig {
   // N·m/rad: in torque mode a joint inside the IK's joint-limit margin is
   // pushed back by this stiffness.
   double joint_limit_wall_stiffness = 100.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("pen_force_limit", pen_force_limit, 1, 200);
+    a.number("joint_limit_stop_margin", joint_limit_stop_margin, 0, 0.5);
+    a.numbers("max_joint_speed", max_joint_speed, 0.01, 4.0);
+    a.number("overspeed_braking", overspeed_braking, 0, 1000);
+    a.number("joint_limit_wall_stiffness", joint_limit_wall_stiffness, 0, 1e4);
+  }
 };
 
 // How the pressing force is read from Baxter's endpoint wrench estimate.
@@ -92,6 +126,16 @@ struct ForceEstimateConfig {
   // and joint damping torques as contact force. With this on they are
   // removed with the URDF's dynamics (H ddq + C dq + damping dq).
   bool compensate_arm_dynamics = true;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("filter_time_constant", filter_time_constant, 0, 10);
+    a.boolean("tare_while_pen_up", tare_while_pen_up);
+    a.number("tare_time_constant", tare_time_constant, 0.001, 60);
+    a.number("tare_gate", tare_gate, 0, 50);
+    a.number("tare_speed_max", tare_speed_max, 0, 1);
+    a.boolean("compensate_arm_dynamics", compensate_arm_dynamics);
+  }
 };
 
 // The position-mode baseline.
@@ -101,6 +145,11 @@ struct PositionControllerConfig {
   // robot's own rate limit (ratio x 1.5 rad/s) stays above the IK's
   // 0.5 rad/s, so the IK alone shapes the motion.
   double speed_ratio = 1.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("speed_ratio", speed_ratio, 0.01, 1.0);
+  }
 };
 
 // Algorithm 4: the reference height follows the pressing force.
@@ -119,6 +168,19 @@ struct ForceAdaptiveHeightConfig {
   // Keep the height found on one stroke for the next ones (and the pen-up
   // moves between them), so that later strokes start on the paper.
   bool keep_offset_between_strokes = true;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("contact_force_min", contact_force_min, 0, 50);
+    a.number("contact_force_max", contact_force_max, 0, 50);
+    a.number("height_offset_max", height_offset_max, 0, 0.5);
+    a.number("height_speed_per_newton", height_speed_per_newton, 0, 1);
+    a.number("force_estimate_margin", force_estimate_margin, 0, 10);
+    a.boolean("keep_offset_between_strokes", keep_offset_between_strokes);
+    a.check(contact_force_min < contact_force_max, "contact_force_min", "must be below contact_force_max");
+    a.check(contact_force_min + force_estimate_margin < contact_force_max - force_estimate_margin,
+            "force_estimate_margin", "leaves no band between contact_force_min and contact_force_max");
+  }
 };
 
 // The thesis's joint-space torque controller, eq. 27.
@@ -138,6 +200,16 @@ struct JointTorqueConfig {
   // Baxter adds its own gravity compensation in torque mode: G(q) is then
   // not added again. False when the session suppresses it.
   bool robot_compensates_gravity = true;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.numbers("stiffness", stiffness, 0, 5000);
+    a.numbers("damping", damping, 0, 1000);
+    a.number("pen_push_force", pen_push_force, 0, 50);
+    a.number("torque_limit", torque_limit, 0, 50);
+    a.number("velocity_filter_time_constant", velocity_filter_time_constant, 0, 1);
+    a.boolean("robot_compensates_gravity", robot_compensates_gravity);
+  }
 };
 
 // Operational-space impedance: stiff in the sheet plane, soft along the
@@ -194,6 +266,36 @@ struct ImpedanceConfig {
   // Adds C(q, dq) dq from the URDF (the thesis neglected it).
   bool compensate_coriolis = true;
   bool robot_compensates_gravity = true;  // as JointTorqueConfig
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("plane_stiffness", plane_stiffness, 0, 1e5);
+    a.number("normal_stiffness", normal_stiffness, 0, 1e5);
+    a.number("normal_stiffness_pen_up", normal_stiffness_pen_up, 0, 1e5);
+    a.number("damping_ratio", damping_ratio, 0, 10);
+    a.number("normal_damping_ratio", normal_damping_ratio, 0, 10);
+    a.number("tilt_stiffness", tilt_stiffness, 0, 1000);
+    a.number("tilt_damping_ratio", tilt_damping_ratio, 0, 10);
+    a.number("contact_force", contact_force, 0, 50);
+    a.number("force_gain", force_gain, 0, 10);
+    a.number("force_integral_speed", force_integral_speed, 0, 1);
+    a.number("equilibrium_lead_max", equilibrium_lead_max, 0, 0.2);
+    a.number("landing_speed", landing_speed, 0.001, 0.5);
+    a.number("contact_detection_force", contact_detection_force, 0, 50);
+    a.number("contact_release_force", contact_release_force, 0, 50);
+    a.number("height_offset_max", height_offset_max, 0, 0.5);
+    a.boolean("keep_offset_between_strokes", keep_offset_between_strokes);
+    a.number("transition_time", transition_time, 0, 5);
+    a.numbers("posture_stiffness", posture_stiffness, 0, 1000);
+    a.numbers("posture_damping", posture_damping, 0, 1000);
+    a.numbers("torque_limit", torque_limit, 0, 100);
+    a.boolean("decouple_directions", decouple_directions);
+    a.number("effort_feedback_gain", effort_feedback_gain, 0, 20);
+    a.boolean("compensate_coriolis", compensate_coriolis);
+    a.boolean("robot_compensates_gravity", robot_compensates_gravity);
+    a.check(contact_release_force < contact_detection_force, "contact_release_force",
+            "must be below contact_detection_force");
+  }
 };
 
 // One controller with all its gains: what a scenario's "controller" entry
@@ -207,6 +309,18 @@ struct ControllerConfig {
   ForceAdaptiveHeightConfig velocity;
   JointTorqueConfig joint_torque;
   ImpedanceConfig impedance;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.choice("type", type, kControllerTypeNames);
+    a.object("ik", ik);
+    a.object("safety", safety);
+    a.object("force", force);
+    a.object("velocity", velocity);
+    a.object("torque", joint_torque);
+    a.object("impedance", impedance);
+    a.object("position", position);
+  }
 };
 
 }  // namespace baxter

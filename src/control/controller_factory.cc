@@ -10,26 +10,18 @@
 namespace baxter {
 
 const char* controllerTypeName(ControllerType type) {
-  switch (type) {
-    case ControllerType::kPosition:
-      return "position";
-    case ControllerType::kVelocity:
-      return "velocity";
-    case ControllerType::kJointTorque:
-      return "torque";
-    case ControllerType::kImpedance:
-      return "impedance";
-  }
+  for (const auto& [named, name] : kControllerTypeNames)
+    if (named == type) return name;
   return "unknown";
 }
 
 ControllerType controllerTypeFromName(const std::string& name) {
-  for (ControllerType type : {ControllerType::kPosition, ControllerType::kVelocity,
-                              ControllerType::kJointTorque, ControllerType::kImpedance}) {
-    if (name == controllerTypeName(type)) return type;
+  std::string names;
+  for (const auto& [type, type_name] : kControllerTypeNames) {
+    if (name == type_name) return type;
+    names += (names.empty() ? "" : ", ") + std::string(type_name);
   }
-  throw std::invalid_argument("controller type '" + name +
-                              "' is none of position, velocity, torque, impedance");
+  throw std::invalid_argument("controller type '" + name + "' is none of " + names);
 }
 
 std::unique_ptr<DrawingController> makeController(const ControllerConfig& config, const ArmChain& pen_chain) {

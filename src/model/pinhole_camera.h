@@ -16,6 +16,17 @@ struct CameraIntrinsics {
   double cx = 331.310;
   double cy = 205.821;
 
+  // Every field, for scenarios (see scenario/yaml_fields.h for the archive).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.integer("width", width, 16, 4096);
+    a.integer("height", height, 16, 4096);
+    a.number("fx", fx, 1, 1e5);
+    a.number("fy", fy, 1, 1e5);
+    a.number("cx", cx, 0, 4096);
+    a.number("cy", cy, 0, 4096);
+  }
+
   // Pixel coordinates of a point given in the camera frame (z > 0).
   Eigen::Vector2d project(const Eigen::Vector3d& point_in_camera) const {
     return {fx * point_in_camera.x() / point_in_camera.z() + cx,

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 
 #include "model/pinhole_camera.h"
 
@@ -17,6 +18,16 @@ struct TableConfig {
   double center_y = 0.0;      // m
   double length_x = 0.80;     // m
   double width_y = 1.40;      // m
+
+  // Every field, for scenarios (see scenario/yaml_fields.h for the archive).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.number("top_height", top_height, -1.0, 0.5);
+    a.number("center_x", center_x, -2.0, 2.0);
+    a.number("center_y", center_y, -2.0, 2.0);
+    a.number("length_x", length_x, 0.1, 5.0);
+    a.number("width_y", width_y, 0.1, 5.0);
+  }
 };
 
 // The sheet of paper and its dots.
@@ -38,6 +49,9 @@ struct SheetConfig {
   double tilt_about_x = 0.0;  // rad, about the sheet's own x axis
   double tilt_about_y = 0.0;  // rad, about the sheet's own y axis
   int texture_px_per_mm = 4;  // resolution of the paper (and ink) texture
+  // The scene puts the sheet on the table: its centre's height is then set
+  // by restOnTable (SceneConfig::serialize does it), not by center.z().
+  bool rest_on_table = true;
 
   // rMo: the sheet frame in the robot base frame.
   Eigen::Isometry3d robotMsheet() const;
@@ -47,6 +61,23 @@ struct SheetConfig {
   // board rests on a table top at height table_top (m): a tilted board
   // propped up on the table rather than sunk into it.
   void restOnTable(double table_top);
+
+  // Sizes in millimetres and angles in degrees, as one measures a sheet.
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.point("centre", center, -2.0, 2.0);
+    a.scaledPair("size_mm", width, height, 1000.0, 50, 1000);
+    a.scaledPair("dot_spacing_mm", dot_spacing_x, dot_spacing_y, 1000.0, 20, 1000);
+    a.scaled("dot_diameter_mm", dot_diameter, 1000.0, 2, 50);
+    a.scaled("paper_thickness_mm", paper_thickness, 1000.0, 0, 5);
+    a.scaled("board_thickness_mm", board_thickness, 1000.0, 0, 100);
+    a.scaled("yaw_deg", yaw, 180.0 / M_PI, -45, 45);
+    a.scaledPair("tilt_deg", tilt_about_x, tilt_about_y, 180.0 / M_PI, -30, 30);
+    a.integer("texture_px_per_mm", texture_px_per_mm, 1, 16);
+    a.boolean("rest_on_table", rest_on_table);
+    a.check(dot_spacing_x + dot_diameter <= width && dot_spacing_y + dot_diameter <= height, "dot_spacing_mm",
+            "the dots do not fit on the sheet");
+  }
 };
 
 // Everything in the scene the robot draws in.
@@ -54,6 +85,14 @@ struct SceneConfig {
   TableConfig table;
   SheetConfig sheet;
   CameraIntrinsics left_hand_camera;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.object("table", table);
+    a.object("sheet", sheet);
+    a.object("camera", left_hand_camera);
+    if (sheet.rest_on_table) sheet.restOnTable(table.top_height);
+  }
 };
 
 // The series elastic actuators between each arm motor and its link.
@@ -75,6 +114,16 @@ struct SeriesElasticConfig {
   std::array<double, 7> motor_torque_limit{50, 100, 50, 50, 15, 15, 15};
   // N·m·s/rad, internal damping of the spring itself.
   std::array<double, 7> spring_damping{1.0, 1.0, 1.0, 1.0, 0.2, 0.2, 0.2};
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.numbers("spring_stiffness", spring_stiffness, 1, 1e5);
+    a.numbers("motor_armature", motor_armature, 0, 10);
+    a.numbers("motor_damping", motor_damping, 0, 1000);
+    a.numbers("motor_friction", motor_friction, 0, 100);
+    a.numbers("motor_torque_limit", motor_torque_limit, 0, 1000);
+    a.numbers("spring_damping", spring_damping, 0, 1000);
+  }
 };
 
 }  // namespace baxter

@@ -118,12 +118,50 @@ std::string shapeSpecHelp() {
          "rows 1-3 from the top, columns 1-3 from the left); sizes in millimetres";
 }
 
-std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d& centre) {
+namespace {
+
+struct ShapeName {
+  ShapeKind kind;
+  const char* name;
+};
+constexpr ShapeName kShapeNames[] = {
+    {ShapeKind::kRectangle, "rectangle"}, {ShapeKind::kCircle, "circle"},
+    {ShapeKind::kSmiley, "smiley"},       {ShapeKind::kBoard, "board"},
+    {ShapeKind::kCross, "cross"},         {ShapeKind::kCircleMark, "circle-mark"}};
+
+const char* shapeName(ShapeKind kind) {
+  for (const ShapeName& n : kShapeNames)
+    if (n.kind == kind) return n.name;
+  return "?";
+}
+
+}  // namespace
+
+std::string shapeSpecText(const ShapeSpec& spec) {
+  std::string text = std::string("shape:") + shapeName(spec.kind);
+  auto millimetres = [](double metres) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", metres * 1000.0);
+    return std::string(buffer);
+  };
+  if (spec.row > 0) return text + "@" + std::to_string(spec.row) + "," + std::to_string(spec.column);
+  if (spec.kind == ShapeKind::kRectangle) {
+    if (spec.width > 0 || spec.height > 0)
+      text += ":" + millimetres(spec.width > 0 ? spec.width : 0.300) + "x" +
+              millimetres(spec.height > 0 ? spec.height : 0.150);
+  } else if (spec.size > 0) {
+    text += ":" + millimetres(spec.size);
+  }
+  return text;
+}
+
+ShapeSpec parseShapeSpec(const std::string& spec) {
   if (!isShapeSpec(spec)) throw std::runtime_error(spec + ": not a shape (a shape starts with \"shape:\")");
   std::string rest = spec.substr(6);
   auto fail = [&](const std::string& what) -> std::runtime_error {
     return std::runtime_error(spec + ": " + what + " (shapes: " + shapeSpecHelp() + ")");
   };
+  ShapeSpec parsed;
   // An optional @ROW,COL puts a game mark in a cell.
   int row = -1, column = -1;
   const size_t at = rest.find('@');
@@ -149,39 +187,96 @@ std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d
     }
     return value / 1000.0;
   };
-  if (row > 0 && name != "cross" && name != "circle-mark")
-    throw fail("only cross and circle-mark go in a cell");
+  bool known = false;
+  for (const ShapeName& n : kShapeNames) {
+    if (name == n.name) {
+      parsed.kind = n.kind;
+      known = true;
+    }
+  }
+  if (!known) throw fail("no shape called \"" + name + "\"");
+  const bool mark = parsed.kind == ShapeKind::kCross || parsed.kind == ShapeKind::kCircleMark;
+  if (row > 0 && !mark) throw fail("only cross and circle-mark go in a cell");
   if (row > 0 && !size.empty()) throw fail("a mark in a cell takes its size from the cell");
+  if (row > 0) {
+    parsed.row = row;
+    parsed.column = column;
+    return parsed;
+  }
+  switch (parsed.kind) {
+    case ShapeKind::kRectangle: {
+      double width = 300, height = 150;
+      if (!size.empty()) {
+        char extra = 0;
+        if (std::sscanf(size.c_str(), "%lfx%lf%c", &width, &height, &extra) != 2 || !(width > 0) ||
+            !(height > 0) || !(width <= kMaxShapeMillimetres) || !(height <= kMaxShapeMillimetres)) {
+          throw fail("the size must be WxH in millimetres, each positive and up to " +
+                     std::to_string(static_cast<int>(kMaxShapeMillimetres)) +
+                     ", e.g. shape:rectangle:300x150");
+        }
+      }
+      parsed.width = width / 1000.0;
+      parsed.height = height / 1000.0;
+      break;
+    }
+    case ShapeKind::kCircle:
+      parsed.size = millimetres(100);
+      break;
+    case ShapeKind::kSmiley:
+      parsed.size = millimetres(200);
+      break;
+    case ShapeKind::kBoard:
+      parsed.size = millimetres(150);
+      break;
+    case ShapeKind::kCross:
+    case ShapeKind::kCircleMark:
+      parsed.size = millimetres(30);
+      break;
+  }
+  return parsed;
+}
+
+std::vector<Stroke> shapeStrokes(const ShapeSpec& spec, const Eigen::Vector2d& centre) {
+  auto fail = [&](const std::string& what) -> std::runtime_error {
+    return std::runtime_error(shapeSpecText(spec) + ": " + what + " (shapes: " + shapeSpecHelp() + ")");
+  };
+  const bool mark = spec.kind == ShapeKind::kCross || spec.kind == ShapeKind::kCircleMark;
+  if (spec.row != 0 || spec.column != 0) {
+    if (!mark) throw fail("only cross and circle-mark go in a cell");
+    if (spec.row < 1 || spec.row > 3 || spec.column < 1 || spec.column > 3)
+      throw fail("the cell must be @ROW,COL with rows and columns 1 to 3");
+  }
   if (!centre.allFinite()) throw fail("the centre is not a finite point");
+  auto orDefault = [](double value, double fallback) { return value > 0 ? value : fallback; };
   TicTacToeBoard board;
   board.centre = centre;
-  if (name == "rectangle") {
-    double width = 300, height = 150;
-    if (!size.empty()) {
-      char extra = 0;
-      if (std::sscanf(size.c_str(), "%lfx%lf%c", &width, &height, &extra) != 2 || !(width > 0) ||
-          !(height > 0) || !(width <= kMaxShapeMillimetres) || !(height <= kMaxShapeMillimetres)) {
-        throw fail("the size must be WxH in millimetres, each positive and up to " +
-                   std::to_string(static_cast<int>(kMaxShapeMillimetres)) + ", e.g. shape:rectangle:300x150");
-      }
-    }
-    return rectangleShape(width / 1000.0, height / 1000.0, centre);
+  switch (spec.kind) {
+    case ShapeKind::kRectangle:
+      return rectangleShape(orDefault(spec.width, 0.300), orDefault(spec.height, 0.150), centre);
+    case ShapeKind::kCircle:
+      return circleShape(orDefault(spec.size, 0.100), centre);
+    case ShapeKind::kSmiley:
+      return smileyShape(orDefault(spec.size, 0.200), centre);
+    case ShapeKind::kBoard:
+      board.size = orDefault(spec.size, 0.150);
+      return boardShape(board);
+    case ShapeKind::kCross:
+      if (spec.row > 0) return crossShape(board.markSize(), board.cellCentre(spec.row - 1, spec.column - 1));
+      return crossShape(orDefault(spec.size, 0.030), centre);
+    case ShapeKind::kCircleMark:
+      if (spec.row > 0)
+        return circleMarkShape(board.markSize(), board.cellCentre(spec.row - 1, spec.column - 1));
+      return circleMarkShape(orDefault(spec.size, 0.030), centre);
   }
-  if (name == "circle") return circleShape(millimetres(100), centre);
-  if (name == "smiley") return smileyShape(millimetres(200), centre);
-  if (name == "board") {
-    board.size = millimetres(150);
-    return boardShape(board);
+  throw fail("no such shape");
+}
+
+std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d& centre) {
+  const ShapeSpec parsed = parseShapeSpec(spec);
+  if (!centre.allFinite()) {
+    throw std::runtime_error(spec + ": the centre is not a finite point (shapes: " + shapeSpecHelp() + ")");
   }
-  if (name == "cross") {
-    if (row > 0) return crossShape(board.markSize(), board.cellCentre(row - 1, column - 1));
-    return crossShape(millimetres(30), centre);
-  }
-  if (name == "circle-mark") {
-    if (row > 0) return circleMarkShape(board.markSize(), board.cellCentre(row - 1, column - 1));
-    return circleMarkShape(millimetres(30), centre);
-  }
-  throw fail("no shape called \"" + name + "\"");
+  return shapeStrokes(parsed, centre);
 }
 
 }  // namespace baxter

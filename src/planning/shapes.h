@@ -59,6 +59,33 @@ std::vector<Stroke> crossShape(double size, const Eigen::Vector2d& centre = Eige
 std::vector<Stroke> circleMarkShape(double size, const Eigen::Vector2d& centre = Eigen::Vector2d::Zero(),
                                     double tolerance = kShapeArcTolerance);
 
+// The built-in shapes by kind.
+enum class ShapeKind { kRectangle, kCircle, kSmiley, kBoard, kCross, kCircleMark };
+
+// A built-in shape with its size: what a scenario's input names, or the
+// text form below parsed.
+struct ShapeSpec {
+  ShapeKind kind = ShapeKind::kSmiley;
+  double width = 0.0;   // m, the rectangle's width; 0: the default
+  double height = 0.0;  // m, the rectangle's height; 0: the default
+  double size = 0.0;    // m, diameter or side of every other shape; 0: the default
+  // A mark (cross or circle mark) in a cell of a 150 mm board: row and
+  // column 1 to 3, or 0 for a mark of its own size at the centre.
+  int row = 0, column = 0;
+};
+
+// The spec in the text form below ("shape:circle:100"), for messages.
+std::string shapeSpecText(const ShapeSpec& spec);
+
+// The text form parsed; throws std::runtime_error naming the text and what is
+// wrong with it.
+ShapeSpec parseShapeSpec(const std::string& text);
+
+// The strokes of a shape, centred at centre. Throws std::runtime_error naming
+// the spec (as shapeSpecText) and what is wrong with it.
+std::vector<Stroke> shapeStrokes(const ShapeSpec& spec,
+                                 const Eigen::Vector2d& centre = Eigen::Vector2d::Zero());
+
 // The strokes of a shape given as text (the command line's and the
 // scenarios' syntax, sizes in millimetres), centred at centre:
 //   shape:rectangle[:WxH]     default 300x150
@@ -70,6 +97,7 @@ std::vector<Stroke> circleMarkShape(double size, const Eigen::Vector2d& centre =
 //   shape:cross@ROW,COL and shape:circle-mark@ROW,COL: the mark in a cell
 //   (rows 1-3 top to bottom, columns 1-3 left to right) of a 150 mm board.
 // Throws std::runtime_error naming the spec and what is wrong with it.
+// shapeStrokes(parseShapeSpec(spec), centre).
 std::vector<Stroke> shapeFromSpec(const std::string& spec,
                                   const Eigen::Vector2d& centre = Eigen::Vector2d::Zero());
 

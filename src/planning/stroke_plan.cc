@@ -109,7 +109,20 @@ StrokeInputKind strokeInputKind(const std::string& input) {
   return startsLikeSvg(input) ? StrokeInputKind::kSvg : StrokeInputKind::kImage;
 }
 
-StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config) {
+StrokeSource strokeSource(const std::string& input) {
+  StrokeSource source;
+  source.kind = strokeInputKind(input);
+  if (source.kind == StrokeInputKind::kShape) {
+    source.shape = parseShapeSpec(input);
+  } else {
+    source.path = input;
+  }
+  return source;
+}
+
+namespace {
+
+StrokePlan planSource(const StrokeSource& source, const std::string& input, const StrokePlanConfig& config) {
   validateTimingConfig(config.timing);
   validatePlanConfig(input, config);
   const bool scale_given = config.metres_per_pixel != 0.0;
@@ -127,7 +140,7 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
   }
 
   StrokePlan plan;
-  plan.kind = strokeInputKind(input);
+  plan.kind = source.kind;
   std::vector<Stroke> strokes;
   switch (plan.kind) {
     case StrokeInputKind::kShape:
@@ -135,10 +148,10 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
         throw std::runtime_error(input + ": a shape's size is part of its name (e.g. shape:circle:100), " +
                                  "not a scale or a size to fit");
       }
-      strokes = shapeFromSpec(input, config.centre);
+      strokes = shapeStrokes(source.shape, config.centre);
       break;
     case StrokeInputKind::kImage: {
-      plan.raster = extractStrokesFromFile(input, config.extraction);
+      plan.raster = extractStrokesFromFile(source.path, config.extraction);
       if (plan.raster.strokes_px.empty()) {
         throw std::runtime_error(input + ": nothing left to draw after thinning (only specks)");
       }
@@ -159,7 +172,7 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
     case StrokeInputKind::kSvg: {
       // The flattening tolerance holds on the sheet: a first, coarse pass
       // finds the scale.
-      const SvgStrokes probe = loadSvgStrokes(input, 1e-4);
+      const SvgStrokes probe = loadSvgStrokes(source.path, 1e-4);
       double scale = 1.0;  // sheet metres per document metre
       if (scale_given) scale = config.metres_per_pixel / kMetresPerCssPixel;
       if (fit_given) {
@@ -168,7 +181,7 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
         if (config.fit_size.y() > 0 && size.y() > 0) scale = std::min(scale, config.fit_size.y() / size.y());
         if (size.x() <= 0 && size.y() > 0) scale = config.fit_size.x() / size.y();
       }
-      const SvgStrokes svg = loadSvgStrokes(input, config.svg_tolerance / scale);
+      const SvgStrokes svg = loadSvgStrokes(source.path, config.svg_tolerance / scale);
       if (svg.skipped_text_elements > 0) {
         plan.notes.push_back(input + ": " + std::to_string(svg.skipped_text_elements) +
                              " text element(s) not drawn (convert text to paths to draw it)");
@@ -250,6 +263,17 @@ StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config)
   plan.figures = measureTrajectory(plan.trajectory);
   refuseLong(plan.figures.duration, "");
   return plan;
+}
+
+}  // namespace
+
+StrokePlan planStrokes(const StrokeSource& source, const StrokePlanConfig& config) {
+  return planSource(source, source.name(), config);
+}
+
+StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config) {
+  // The text's own problems first (a bad shape), named as given.
+  return planSource(strokeSource(input), input, config);
 }
 
 }  // namespace baxter

@@ -10,6 +10,7 @@
 
 #include "model/scene_config.h"
 #include "planning/pen_trajectory.h"
+#include "planning/shapes.h"
 #include "planning/stroke.h"
 #include "planning/stroke_extraction.h"
 #include "planning/stroke_timing.h"
@@ -64,6 +65,20 @@ struct StrokePlan {
   std::vector<std::string> notes;       // e.g. a reduced image, a drawing over the dots
 };
 
+// An input, typed: a file (image or SVG) or a built-in shape.
+struct StrokeSource {
+  StrokeInputKind kind = StrokeInputKind::kShape;
+  std::string path;  // image or SVG file
+  ShapeSpec shape;   // kShape
+  // How messages name the input: the path, or the shape's text form.
+  std::string name() const { return kind == StrokeInputKind::kShape ? shapeSpecText(shape) : path; }
+};
+
+// The input a text names (the command line's syntax): "shape:..." a shape
+// (parsed; throws as parseShapeSpec), otherwise a file as strokeInputKind
+// tells.
+StrokeSource strokeSource(const std::string& input);
+
 // What the input names: "shape:..." a shape, a .svg file (or a file that
 // starts like one) an SVG, anything else an image.
 StrokeInputKind strokeInputKind(const std::string& input);
@@ -74,6 +89,8 @@ StrokeInputKind strokeInputKind(const std::string& input);
 // parameter (every number finite and in range), a drawing larger than the
 // sheet or reaching off it, or, unless allow_long_plans, more than
 // max_strokes strokes or a drawing time over max_plan_duration.
+StrokePlan planStrokes(const StrokeSource& source, const StrokePlanConfig& config);
+// planStrokes(strokeSource(input), config), messages naming the input as given.
 StrokePlan planStrokes(const std::string& input, const StrokePlanConfig& config);
 
 }  // namespace baxter

@@ -154,6 +154,45 @@ void YamlSection::numbers(const std::string& key, double* value, size_t count, d
   effective_[key] = list;
 }
 
+void YamlSection::integer(const std::string& key, std::uint64_t& value, std::uint64_t min,
+                          std::uint64_t max) {
+  read_.push_back(key);
+  if (has(key)) {
+    const YAML::Node n = node_[key];
+    long long parsed = 0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+      parsed = n.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(key, scalarText(n) + " is not a whole number");
+    }
+    if (parsed < 0 || static_cast<std::uint64_t>(parsed) < min || static_cast<std::uint64_t>(parsed) > max) {
+      fail(key, std::to_string(parsed) + " is out of range [" + std::to_string(min) + ", " +
+                    std::to_string(max) + "]");
+    }
+    value = static_cast<std::uint64_t>(parsed);
+  }
+  effective_[key] = value;
+}
+
+void YamlSection::scaled(const std::string& key, double& value, double scale, double min, double max) {
+  double shown = value * scale;
+  const bool given = has(key);
+  number(key, shown, min, max);
+  if (given) value = shown / scale;
+}
+
+void YamlSection::scaledPair(const std::string& key, double& first, double& second, double scale, double min,
+                             double max) {
+  std::array<double, 2> shown{first * scale, second * scale};
+  const bool given = has(key);
+  numbers(key, shown, min, max);
+  if (given) {
+    first = shown[0] / scale;
+    second = shown[1] / scale;
+  }
+}
+
 YamlSection YamlSection::section(const std::string& key) {
   read_.push_back(key);
   YamlSection child(has(key) ? node_[key] : YAML::Node(), file_, path_.empty() ? key : path_ + "." + key);

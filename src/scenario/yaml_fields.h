@@ -4,14 +4,23 @@
 #pragma once
 
 #include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace baxter {
 
 // One map of a YAML document. Each read records the field's effective value;
 // finish() rejects keys nobody read.
+//
+// It is the archive of the configuration structs' serialize(archive)
+// functions (each struct lists every field once, with its range, beside its
+// definition): number, integer, boolean, text, numbers, point, scaled,
+// scaledPair, choice, object, group and check.
 class YamlSection {
  public:
   YamlSection(const YAML::Node& node, std::string file, std::string path);
@@ -28,6 +37,50 @@ class YamlSection {
     numbers(key, value.data(), N, min, max);
   }
   void numbers(const std::string& key, double* value, size_t count, double min, double max);
+  void point(const std::string& key, Eigen::Vector3d& value, double min, double max) {
+    numbers(key, value.data(), 3, min, max);
+  }
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t min, std::uint64_t max);
+  // A value kept in SI units and written in others (mm, degrees): the file
+  // holds value * scale, in [min, max]; a field the file does not give
+  // keeps its value exactly.
+  void scaled(const std::string& key, double& value, double scale, double min, double max);
+  // Two such values written as one list of two ([width, height]).
+  void scaledPair(const std::string& key, double& first, double& second, double scale, double min,
+                  double max);
+  // One of an enum's values by its name.
+  template <class Enum, size_t N>
+  void choice(const std::string& key, Enum& value, const std::pair<Enum, const char*> (&names)[N]) {
+    std::vector<std::string> accepted;
+    std::string current;
+    for (const auto& [named, name] : names) {
+      accepted.push_back(name);
+      if (named == value) current = name;
+    }
+    text(key, current, accepted);
+    for (const auto& [named, name] : names)
+      if (current == name) value = named;
+  }
+  // A nested map bound by the value's own serialize(archive); unknown keys
+  // refused.
+  template <class T>
+  void object(const std::string& key, T& value) {
+    YamlSection child = section(key);
+    value.serialize(child);
+    child.finish();
+  }
+  // A nested map bound by bind(section).
+  template <class Bind>
+  void group(const std::string& key, Bind&& bind) {
+    YamlSection child = section(key);
+    bind(child);
+    child.finish();
+  }
+  // Fails at key with the problem unless the condition holds (a rule between
+  // fields, checked after they are read).
+  void check(bool condition, const std::string& key, const std::string& problem) const {
+    if (!condition) fail(key, problem);
+  }
   // A nested map (absent: an empty one, so that defaults are recorded).
   YamlSection section(const std::string& key);
   // Whether the document has the key.

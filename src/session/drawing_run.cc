@@ -8,63 +8,82 @@
 
 namespace baxter {
 
-std::string strokeInput(const Scenario& s) {
+StrokeSource strokeSource(const DrawingSetup& s) {
   const DrawingInput& in = s.input;
-  if (in.kind != "shape") return in.path;
-  std::ostringstream spec;
-  spec << "shape:";
-  if (in.shape == "rectangle")
-    spec << "rectangle:" << in.width_mm << "x" << in.height_mm;
-  else if (in.shape == "circle")
-    spec << "circle:" << in.diameter_mm;
-  else if (in.shape == "smiley")
-    spec << "smiley:" << in.size_mm;
-  else if (in.shape == "board")
-    spec << "board:" << in.width_mm;
-  else if (in.shape == "cross")
-    spec << "cross:" << in.diameter_mm;
-  else
-    spec << "circle-mark:" << in.diameter_mm;
-  return spec.str();
+  StrokeSource source;
+  source.kind = in.kind;
+  if (in.kind != StrokeInputKind::kShape) {
+    source.path = in.path;
+    return source;
+  }
+  ShapeSpec& shape = source.shape;
+  shape.kind = in.shape;
+  switch (in.shape) {
+    case ShapeKind::kRectangle:
+      shape.width = in.width_mm / 1000.0;
+      shape.height = in.height_mm / 1000.0;
+      break;
+    case ShapeKind::kBoard:
+      shape.size = in.width_mm / 1000.0;
+      break;
+    case ShapeKind::kSmiley:
+      shape.size = in.size_mm / 1000.0;
+      break;
+    case ShapeKind::kCircle:
+    case ShapeKind::kCross:
+    case ShapeKind::kCircleMark:
+      shape.size = in.diameter_mm / 1000.0;
+      break;
+  }
+  return source;
 }
 
-StrokePlanConfig strokePlanConfig(const Scenario& s) {
+StrokePlanConfig strokePlanConfig(const DrawingSetup& s) {
   StrokePlanConfig config;
   config.centre = Eigen::Vector2d(s.input.centre_mm[0], s.input.centre_mm[1]) / 1000.0;
-  if (s.input.kind != "shape") {
+  if (s.input.kind != StrokeInputKind::kShape) {
     if (s.input.mm_per_px > 0) {
       config.metres_per_pixel = s.input.mm_per_px / 1000.0;
     } else {
       config.fit_size = Eigen::Vector2d(s.input.size_mm / 1000.0, 0.0);
     }
   }
-  config.extraction.threshold = s.input.threshold;
-  config.ordering = s.planning.order == "keep"       ? StrokeOrdering::kAsGiven
-                    : s.planning.order == "optimise" ? StrokeOrdering::kShortestTravel
-                                                     : StrokeOrdering::kAutomatic;
+  StrokeExtractionConfig& e = config.extraction;
+  e.threshold = s.input.threshold;
+  e.tracing = s.input.tracing;
+  e.spur_length_px = s.input.spur_length_px;
+  e.speck_length_px = s.input.speck_length_px;
+  e.junction_merge_px = s.input.junction_merge_px;
+  e.simplify_tolerance_px = s.input.simplify_tolerance_px;
+  config.svg_tolerance = s.input.svg_tolerance;
+  config.ordering = s.planning.order;
   StrokeTimingConfig& t = config.timing;
-  t.method = s.planning.timing == "thesis" ? TimingMethod::kThesisConstantSpeed : TimingMethod::kSpeedProfile;
-  t.period = s.twin.control_period;
+  t.method = s.planning.timing;
+  t.period = s.control_period;
   t.max_drawing_speed = s.planning.max_speed;
   t.max_acceleration = s.planning.max_acceleration;
   t.hover_height = s.planning.hover_height;
-  t.landing_height = std::min(t.landing_height, t.hover_height);
+  t.landing_height = std::min(s.planning.landing_height, t.hover_height);
+  t.landing_speed = s.planning.landing_speed;
   t.pen_up_speed = s.planning.travel_speed;
-  config.sheet = s.twin.scene.sheet;
+  t.corner_deviation = s.planning.corner_deviation;
+  t.travel_corner_deviation = s.planning.travel_corner_deviation;
+  t.max_step = s.planning.max_step;
+  config.sheet = s.sheet;
   return config;
 }
 
-SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
+SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses) {
   SessionConfig config;
-  config.initial_pose = poses.get(scenario.twin.initial_pose);
-  config.sheet = scenario.twin.scene.sheet;
-  config.contact_force_min = scenario.controller.velocity.contact_force_min;
-  config.contact_force_max = scenario.controller.velocity.contact_force_max;
+  config.initial_pose = poses.get(setup.initial_pose);
+  config.sheet = setup.sheet;
+  config.contact_force_min = setup.controller.velocity.contact_force_min;
+  config.contact_force_max = setup.controller.velocity.contact_force_max;
   return config;
 }
 
-StrokePlan planScenario(const Scenario& scenario) {
-  return planStrokes(strokeInput(scenario), strokePlanConfig(scenario));
+StrokePlan planScenario(const DrawingSetup& setup) {
+  return planStrokes(strokeSource(setup), strokePlanConfig(setup));
 }
 
 DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const DrawingRunSetup& setup) {
@@ -80,7 +99,7 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
   RunContext& context = run.context;
   context.scenario = &scenario;
   context.effective_scenario = effectiveScenarioText(scenario);
-  context.strokes_svg = strokesSvg(run.plan.strokes, scenario.twin.scene.sheet);
+  context.strokes_svg = strokesSvg(run.plan.strokes, scenario.sheet);
   if (setup.truth) {
     context.have_truth = true;
     context.true_rMo = setup.truth->trueSheetPose();

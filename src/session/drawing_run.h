@@ -22,16 +22,16 @@
 
 namespace baxter {
 
-// The stroke planner's settings for a scenario.
-StrokePlanConfig strokePlanConfig(const Scenario& scenario);
-// The planner's input text for a scenario (a shape spec or a file path).
-std::string strokeInput(const Scenario& scenario);
-// The session's settings for a scenario on a robot whose poses are known.
-SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses);
+// The stroke planner's settings for a set-up.
+StrokePlanConfig strokePlanConfig(const DrawingSetup& setup);
+// The planner's input for a set-up (a shape or a file).
+StrokeSource strokeSource(const DrawingSetup& setup);
+// The session's settings for a set-up on a robot whose poses are known.
+SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses);
 
-// The scenario's strokes, planned; throws one line naming the input when
-// it cannot be planned. Notes go to the plan's notes.
-StrokePlan planScenario(const Scenario& scenario);
+// The set-up's strokes, planned; throws one line naming the input when it
+// cannot be planned. Notes go to the plan's notes.
+StrokePlan planScenario(const DrawingSetup& setup);
 
 // What a run is done on.
 struct DrawingRunSetup {
