@@ -2,20 +2,18 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <map>
-#include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 #include <stdexcept>
 
 #include "io/text_file.h"
+#include "planning/skeleton_graph.h"
 
 namespace baxter {
 namespace {
@@ -112,419 +110,26 @@ cv::Mat greyImage(const cv::Mat& image) {
   return grey;
 }
 
-// The thinned image as a graph: pixels of degree other than two (under
-// m-adjacency, so that a staircase is a simple path and not a chain of
-// triangles) are nodes, clustered when they touch; the runs of degree-two
-// pixels between them are edges.
-class SkeletonGraph {
- public:
-  struct Edge {
-    std::vector<int> pixels;  // indices into the padded image, from node[0] to node[1]
-    std::array<int, 2> node{-1, -1};
-    bool alive = true;
-    bool closed = false;  // a loop with no node on it
-  };
-
-  explicit SkeletonGraph(const cv::Mat& skeleton) : image_(skeleton), width_(skeleton.cols) {
-    for (int y = 1; y < image_.rows - 1; ++y) {
-      const uchar* row = image_.ptr<uchar>(y);
-      for (int x = 1; x < image_.cols - 1; ++x) {
-        if (row[x]) pixels_.push_back(y * width_ + x);
-      }
-    }
-    node_of_.assign(image_.total(), -1);
-    degree_.assign(image_.total(), 0);
-    int neighbours[8];
-    for (int p : pixels_) degree_[p] = static_cast<uchar>(mNeighbours(p, neighbours));
-    clusterNodes();
-    traceEdges();
-  }
-
-  std::vector<Edge>& edges() { return edges_; }
-  int nodeCount() const { return static_cast<int>(node_root_.size()); }
-  // A node after merges.
-  int root(int node) {
-    while (node_root_[node] != node) node = node_root_[node] = node_root_[node_root_[node]];
-    return node;
-  }
-  void mergeNodes(int a, int b) { node_root_[root(a)] = root(b); }
-  // The pixels of one node as first found (before merges).
-  const std::vector<int>& nodePixels(int node) const { return node_pixels_[node]; }
-  Eigen::Vector2d position(int pixel) const { return Eigen::Vector2d(pixel % width_, pixel / width_); }
-
- private:
-  bool set(int p) const { return image_.data[p] != 0; }
-
-  // m-adjacency: the four side neighbours, and a diagonal one only when
-  // neither pixel beside both is set.
-  int mNeighbours(int p, int* out) const {
-    int n = 0;
-    const int up = p - width_, down = p + width_;
-    const bool l = set(p - 1), r = set(p + 1), u = set(up), d = set(down);
-    if (l) out[n++] = p - 1;
-    if (r) out[n++] = p + 1;
-    if (u) out[n++] = up;
-    if (d) out[n++] = down;
-    if (!u && !l && set(up - 1)) out[n++] = up - 1;
-    if (!u && !r && set(up + 1)) out[n++] = up + 1;
-    if (!d && !l && set(down - 1)) out[n++] = down - 1;
-    if (!d && !r && set(down + 1)) out[n++] = down + 1;
-    return n;
-  }
-
-  void clusterNodes() {
-    const int offsets[8] = {-width_ - 1, -width_, -width_ + 1, -1, 1, width_ - 1, width_, width_ + 1};
-    for (int p : pixels_) {
-      if (degree_[p] == 2 || node_of_[p] >= 0) continue;
-      const int id = static_cast<int>(node_pixels_.size());
-      node_pixels_.emplace_back();
-      std::vector<int> stack{p};
-      node_of_[p] = id;
-      while (!stack.empty()) {
-        const int q = stack.back();
-        stack.pop_back();
-        node_pixels_[id].push_back(q);
-        for (int offset : offsets) {
-          const int r = q + offset;
-          if (set(r) && degree_[r] != 2 && node_of_[r] < 0) {
-            node_of_[r] = id;
-            stack.push_back(r);
-          }
-        }
-      }
-    }
-    node_root_.resize(node_pixels_.size());
-    std::iota(node_root_.begin(), node_root_.end(), 0);
-  }
-
-  void traceEdges() {
-    std::vector<uchar> visited(image_.total(), 0);
-    int neighbours[8], next_neighbours[8];
-    for (size_t node = 0; node < node_pixels_.size(); ++node) {
-      for (int p : node_pixels_[node]) {
-        const int count = mNeighbours(p, neighbours);
-        for (int k = 0; k < count; ++k) {
-          const int q = neighbours[k];
-          if (node_of_[q] >= 0 || visited[q]) continue;
-          Edge edge;
-          edge.pixels = {p, q};
-          edge.node[0] = static_cast<int>(node);
-          visited[q] = 1;
-          int previous = p, current = q;
-          while (true) {
-            const int n = mNeighbours(current, next_neighbours);
-            int next = -1;
-            for (int j = 0; j < n; ++j) {
-              if (next_neighbours[j] != previous) next = next_neighbours[j];
-            }
-            if (next < 0 || (node_of_[next] < 0 && visited[next])) break;
-            edge.pixels.push_back(next);
-            if (node_of_[next] >= 0) {
-              edge.node[1] = node_of_[next];
-              break;
-            }
-            visited[next] = 1;
-            previous = current;
-            current = next;
-          }
-          if (edge.node[1] < 0) edge.node[1] = edge.node[0];  // cannot happen on a clean skeleton
-          edges_.push_back(std::move(edge));
-        }
-      }
-    }
-    // What is left of degree two are loops without any node.
-    for (int p : pixels_) {
-      if (degree_[p] != 2 || visited[p]) continue;
-      Edge loop;
-      loop.closed = true;
-      int previous = -1, current = p;
-      while (!visited[current]) {
-        visited[current] = 1;
-        loop.pixels.push_back(current);
-        const int n = mNeighbours(current, next_neighbours);
-        int next = -1;
-        for (int j = 0; j < n; ++j) {
-          if (next_neighbours[j] != previous && !visited[next_neighbours[j]]) {
-            next = next_neighbours[j];
-            break;
-          }
-        }
-        if (next < 0) break;
-        previous = current;
-        current = next;
-      }
-      loop.pixels.push_back(loop.pixels.front());
-      edges_.push_back(std::move(loop));
-    }
-  }
-
-  const cv::Mat& image_;
-  int width_;
-  std::vector<int> pixels_;
-  std::vector<int> node_of_;
-  std::vector<uchar> degree_;
-  std::vector<std::vector<int>> node_pixels_;
-  std::vector<int> node_root_;
-  std::vector<Edge> edges_;
-};
-
-double pathLength(const std::vector<Eigen::Vector2d>& path) {
-  double length = 0;
-  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
-
-// One end of an edge at a node.
-struct EdgeEnd {
-  int edge = -1;
-  int end = 0;  // 0: the edge's first pixel, 1: its last
-  bool operator==(const EdgeEnd& other) const { return edge == other.edge && end == other.end; }
-};
-
-// The skeleton graph traced into long strokes: junctions merged, spurs
-// dropped, pass-through nodes dissolved, then pieces joined at junctions by
-// their straightest continuation. Every edge is used exactly once.
+// The skeleton graph traced into long strokes (planning/skeleton_graph.h):
+// junctions merged, spurs dropped, pass-through nodes dissolved, then pieces
+// joined at junctions by their straightest continuation. Every edge is used
+// exactly once.
 std::vector<std::vector<Eigen::Vector2d>> traceSkeleton(const cv::Mat& skeleton, double line_width_px,
                                                         const StrokeExtractionConfig& config) {
-  SkeletonGraph graph(skeleton);
-  std::vector<SkeletonGraph::Edge>& edges = graph.edges();
-  std::vector<std::vector<Eigen::Vector2d>> paths(edges.size());
-  for (size_t e = 0; e < edges.size(); ++e) {
-    for (int p : edges[e].pixels) paths[e].push_back(graph.position(p));
-  }
-  std::vector<double> lengths(edges.size());
-  for (size_t e = 0; e < edges.size(); ++e) lengths[e] = pathLength(paths[e]);
-
   // Thick lines crossing at an angle a leave a bridge of about w / sin(a):
   // twice the width takes crossings down to 30 degrees.
   const double merge_length = config.junction_merge_px > 0 ? config.junction_merge_px : 2 * line_width_px;
   const double spur_length =
       config.spur_length_px > 0 ? config.spur_length_px : std::max(3.0, 2.0 * line_width_px);
-
-  auto degrees = [&]() {
-    std::vector<int> degree(graph.nodeCount(), 0);
-    for (const auto& edge : edges) {
-      if (!edge.alive || edge.closed) continue;
-      ++degree[graph.root(edge.node[0])];
-      ++degree[graph.root(edge.node[1])];
-    }
-    return degree;
-  };
-
-  // Thinning splits a crossing of thick lines into two junctions joined by
-  // a short bridge: one junction it is.
-  {
-    const std::vector<int> degree = degrees();
-    for (size_t e = 0; e < edges.size(); ++e) {
-      auto& edge = edges[e];
-      if (!edge.alive || edge.closed) continue;
-      const int a = graph.root(edge.node[0]), b = graph.root(edge.node[1]);
-      if (a != b && degree[a] >= 3 && degree[b] >= 3 && lengths[e] <= merge_length) {
-        graph.mergeNodes(a, b);
-        edge.alive = false;
-      }
-    }
-    for (size_t e = 0; e < edges.size(); ++e) {
-      auto& edge = edges[e];
-      if (edge.alive && !edge.closed && graph.root(edge.node[0]) == graph.root(edge.node[1]) &&
-          lengths[e] <= 2 * merge_length + 2)
-        edge.alive = false;  // a tiny loop inside a junction
-    }
-  }
-
-  // Spurs: short branches ending freely at a junction, dropped shortest
-  // first while the junction keeps two branches, so that a small star keeps
-  // its longest line.
-  for (int pass = 0; pass < 3; ++pass) {
-    std::vector<int> degree = degrees();
-    std::vector<int> candidates;
-    for (size_t e = 0; e < edges.size(); ++e) {
-      const auto& edge = edges[e];
-      if (!edge.alive || edge.closed || lengths[e] >= spur_length) continue;
-      const int a = graph.root(edge.node[0]), b = graph.root(edge.node[1]);
-      if ((degree[a] == 1 && degree[b] >= 3) || (degree[b] == 1 && degree[a] >= 3)) candidates.push_back(e);
-    }
-    std::sort(candidates.begin(), candidates.end(), [&](int x, int y) { return lengths[x] < lengths[y]; });
-    bool changed = false;
-    for (int e : candidates) {
-      const int a = graph.root(edges[e].node[0]), b = graph.root(edges[e].node[1]);
-      const int junction = degree[a] >= 3 ? a : b;
-      if (degree[junction] <= 2) continue;
-      edges[e].alive = false;
-      --degree[a];
-      --degree[b];
-      changed = true;
-    }
-    if (!changed) break;
-  }
-
-  // Pass-through nodes (two branches left) join their two edges into one.
-  std::vector<std::vector<EdgeEnd>> incident(graph.nodeCount());
-  auto rebuildIncidence = [&]() {
-    for (auto& list : incident) list.clear();
-    for (size_t e = 0; e < edges.size(); ++e) {
-      if (!edges[e].alive || edges[e].closed) continue;
-      incident[graph.root(edges[e].node[0])].push_back({static_cast<int>(e), 0});
-      incident[graph.root(edges[e].node[1])].push_back({static_cast<int>(e), 1});
-    }
-  };
-  rebuildIncidence();
-  for (int node = 0; node < graph.nodeCount(); ++node) {
-    if (graph.root(node) != node) continue;
-    while (incident[node].size() == 2) {
-      const EdgeEnd first = incident[node][0], second = incident[node][1];
-      if (first.edge == second.edge) {
-        edges[first.edge].closed = true;  // a loop through this node only
-        incident[node].clear();
-        break;
-      }
-      // The joined path runs first's far end -> node -> second's far end.
-      std::vector<Eigen::Vector2d> joined = paths[first.edge];
-      if (first.end == 0) std::reverse(joined.begin(), joined.end());
-      std::vector<Eigen::Vector2d> tail = paths[second.edge];
-      if (second.end == 1) std::reverse(tail.begin(), tail.end());
-      joined.insert(joined.end(), tail.begin() + ((tail.front() - joined.back()).norm() == 0 ? 1 : 0),
-                    tail.end());
-      SkeletonGraph::Edge merged;
-      merged.node[0] = graph.root(edges[first.edge].node[1 - first.end]);
-      merged.node[1] = graph.root(edges[second.edge].node[1 - second.end]);
-      edges[first.edge].alive = edges[second.edge].alive = false;
-      const int id = static_cast<int>(edges.size());
-      edges.push_back(merged);
-      paths.push_back(std::move(joined));
-      lengths.push_back(pathLength(paths.back()));
-      incident[node].clear();
-      for (int end = 0; end < 2; ++end) {
-        auto& list = incident[merged.node[end]];
-        const EdgeEnd old =
-            end == 0 ? EdgeEnd{first.edge, 1 - first.end} : EdgeEnd{second.edge, 1 - second.end};
-        auto it = std::find(list.begin(), list.end(), old);
-        if (it != list.end()) *it = {id, end};
-      }
-      if (merged.node[0] == merged.node[1] && incident[merged.node[0]].size() == 2 &&
-          incident[merged.node[0]][0].edge == id && incident[merged.node[0]][1].edge == id) {
-        edges[id].closed = true;
-        incident[merged.node[0]].clear();
-      }
-    }
-  }
-
-  // Junctions: pair the branch ends by their straightest continuation.
   // Far enough along each branch to see past the junction's blur, near
   // enough that a curve still points where it goes on.
   const int direction_reach = static_cast<int>(std::max(3.0, 1.5 * line_width_px));
-  auto leavingDirection = [&](const EdgeEnd& end) {
-    const auto& path = paths[end.edge];
-    const int n = static_cast<int>(path.size());
-    const int k = std::min(n - 1, direction_reach);
-    const Eigen::Vector2d from = end.end == 0 ? path[0] : path[n - 1];
-    const Eigen::Vector2d to = end.end == 0 ? path[k] : path[n - 1 - k];
-    const Eigen::Vector2d d = to - from;
-    return d.norm() > 0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
-  };
-  std::map<std::pair<int, int>, EdgeEnd> partner;
-  auto key = [](const EdgeEnd& end) { return std::make_pair(end.edge, end.end); };
-  for (int node = 0; node < graph.nodeCount(); ++node) {
-    if (graph.root(node) != node || incident[node].size() < 3) continue;
-    const auto& ends = incident[node];
-    struct Pairing {
-      double turn;
-      size_t a, b;
-    };
-    std::vector<Pairing> pairings;
-    for (size_t i = 0; i < ends.size(); ++i) {
-      for (size_t j = i + 1; j < ends.size(); ++j) {
-        const double straightness = -leavingDirection(ends[i]).dot(leavingDirection(ends[j]));
-        pairings.push_back({std::acos(std::clamp(straightness, -1.0, 1.0)), i, j});
-      }
-    }
-    std::sort(pairings.begin(), pairings.end(),
-              [](const Pairing& x, const Pairing& y) { return x.turn < y.turn; });
-    std::vector<bool> taken(ends.size(), false);
-    for (const Pairing& p : pairings) {
-      if (taken[p.a] || taken[p.b]) continue;
-      taken[p.a] = taken[p.b] = true;
-      partner[key(ends[p.a])] = ends[p.b];
-      partner[key(ends[p.b])] = ends[p.a];
-    }
-  }
-
-  // Chains: from every free end along edges and through partnered ends;
-  // what remains are loops through junctions, then the plain loops.
-  // Strokes meet at the centre of a junction, where the lines cross: its
-  // pixels (all of them, after merges) averaged.
-  std::vector<Eigen::Vector2d> centre(graph.nodeCount(), Eigen::Vector2d::Zero());
-  {
-    std::vector<int> count(graph.nodeCount(), 0);
-    for (int node = 0; node < graph.nodeCount(); ++node) {
-      for (int p : graph.nodePixels(node)) {
-        centre[graph.root(node)] += graph.position(p);
-        ++count[graph.root(node)];
-      }
-    }
-    for (int node = 0; node < graph.nodeCount(); ++node) {
-      if (count[node] > 0) centre[node] /= count[node];
-    }
-  }
-  auto addJunctionCentre = [&](const EdgeEnd& end, std::vector<Eigen::Vector2d>& chain) {
-    const int node = graph.root(edges[end.edge].node[end.end]);
-    if (incident[node].size() < 3) return;
-    if (chain.empty() || (chain.back() - centre[node]).norm() > 0.5) chain.push_back(centre[node]);
-  };
-  std::vector<bool> used(edges.size(), false);
-  std::vector<std::vector<Eigen::Vector2d>> strokes;
-  std::vector<bool> stroke_closed;
-  auto walk = [&](const EdgeEnd start) {
-    std::vector<Eigen::Vector2d> chain;
-    addJunctionCentre(start, chain);
-    EdgeEnd at = start;
-    bool closed = false;
-    while (true) {
-      used[at.edge] = true;
-      std::vector<Eigen::Vector2d> piece = paths[at.edge];
-      if (at.end == 1) std::reverse(piece.begin(), piece.end());
-      const size_t skip = !chain.empty() && (piece.front() - chain.back()).norm() == 0 ? 1 : 0;
-      chain.insert(chain.end(), piece.begin() + skip, piece.end());
-      const EdgeEnd far{at.edge, 1 - at.end};
-      addJunctionCentre(far, chain);
-      const auto it = partner.find(key(far));
-      if (it == partner.end()) break;
-      if (used[it->second.edge]) {
-        closed = it->second == start;
-        break;
-      }
-      at = it->second;
-    }
-    strokes.push_back(std::move(chain));
-    stroke_closed.push_back(closed);
-  };
-  for (size_t e = 0; e < edges.size(); ++e) {
-    if (!edges[e].alive || edges[e].closed || used[e]) continue;
-    for (int end = 0; end < 2 && !used[e]; ++end) {
-      if (!partner.count(key({static_cast<int>(e), end}))) walk({static_cast<int>(e), end});
-    }
-  }
-  for (size_t e = 0; e < edges.size(); ++e) {
-    if (!edges[e].alive || used[e]) continue;
-    if (edges[e].closed) {
-      used[e] = true;
-      strokes.push_back(paths[e]);
-      stroke_closed.push_back(true);
-    } else {
-      walk({static_cast<int>(e), 0});
-    }
-  }
-
-  // Specks: isolated pieces and blobs without edges.
-  std::vector<std::vector<Eigen::Vector2d>> kept;
-  for (size_t s = 0; s < strokes.size(); ++s) {
-    auto& stroke = strokes[s];
-    if (stroke.empty()) continue;
-    if (pathLength(stroke) < config.speck_length_px) continue;
-    if (stroke_closed[s] && (stroke.front() - stroke.back()).norm() > 0) stroke.push_back(stroke.front());
-    kept.push_back(std::move(stroke));
-  }
-  return kept;
+  SkeletonGraph graph(skeleton);
+  graph.mergeJunctions(merge_length);
+  graph.pruneSpurs(spur_length);
+  graph.joinPassThroughNodes();
+  graph.pairBranches(direction_reach);
+  return graph.strokes(config.speck_length_px);
 }
 
 // The thesis's two steps: external contours, erased, then the rest.
