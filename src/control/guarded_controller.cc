@@ -25,10 +25,9 @@ PenForceEstimate::PenForceEstimate(const ArmChain& pen_chain, const ForceEstimat
   for (int i = 0; i < kArmJoints; ++i) joint_damping_[i] = chain_.joint(i).damping;
 }
 
-Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double dt) {
+Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, const ArmTerms& terms, double dt) {
   const Eigen::Vector3d reported = state.endpoint.wrench.head<3>();
   if (!config_.compensate_arm_dynamics) return reported;
-  const JointVector& q = state.right.position;
   const JointVector& dq = state.right.velocity;
   if (dt > 0) {
     acceleration_ +=
@@ -37,10 +36,12 @@ Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double dt
   previous_velocity_ = dq;
   previous_time_ = state.time;
   // The torques the arm spends on its own motion, read by a static estimate
-  // as if the pen were pushed: through the same least-squares map.
+  // as if the pen were pushed: through the same least-squares map. The
+  // filtered acceleration is the estimate's own, so H ddq + C dq is one more
+  // Newton-Euler pass, on the tick's joint poses.
   const JointVector own =
-      chain_.inverseDynamics(q, dq, acceleration_, false) + joint_damping_.cwiseProduct(dq);
-  const ArmJacobian jacobian = chain_.jacobian(q);
+      chain_.inverseDynamics(terms.joint_poses, dq, acceleration_, false) + joint_damping_.cwiseProduct(dq);
+  const ArmJacobian& jacobian = terms.jacobian;
   const Eigen::Matrix<double, 6, 6> jjt =
       jacobian * jacobian.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
   const Eigen::Matrix<double, 6, 1> correction = jjt.ldlt().solve(jacobian * own);
@@ -48,16 +49,29 @@ Eigen::Vector3d PenForceEstimate::staticForce(const RobotState& state, double dt
 }
 
 void PenForceEstimate::reset(const RobotState& state) {
-  previous_velocity_ = state.right.velocity;
-  previous_time_ = state.time;
-  acceleration_.setZero();
-  filtered_ = staticForce(state, 0.0);
-  bias_ = config_.tare_while_pen_up ? filtered_ : Eigen::Vector3d::Zero();
-  force_in_sheet_.setZero();
+  ArmTerms terms;
+  computeAllTerms(chain_, state.right.position, state.right.velocity, terms);
+  reset(state, terms);
 }
 
 void PenForceEstimate::update(const RobotState& state, const Eigen::Isometry3d& rMo, bool pen_up,
                               double period) {
+  ArmTerms terms;
+  computeAllTerms(chain_, state.right.position, state.right.velocity, terms);
+  update(state, terms, rMo, pen_up, period);
+}
+
+void PenForceEstimate::reset(const RobotState& state, const ArmTerms& terms) {
+  previous_velocity_ = state.right.velocity;
+  previous_time_ = state.time;
+  acceleration_.setZero();
+  filtered_ = staticForce(state, terms, 0.0);
+  bias_ = config_.tare_while_pen_up ? filtered_ : Eigen::Vector3d::Zero();
+  force_in_sheet_.setZero();
+}
+
+void PenForceEstimate::update(const RobotState& state, const ArmTerms& terms, const Eigen::Isometry3d& rMo,
+                              bool pen_up, double period) {
   // Measurements, not ticks: over ROS a tick may read the same joint state
   // twice, or come after two. Whole ticks, so that a simulation, where every
   // tick has its own state, computes exactly with the period.
@@ -65,7 +79,7 @@ void PenForceEstimate::update(const RobotState& state, const Eigen::Isometry3d& 
   measurement_step_ = ticks >= 1 ? ticks * period : 0.0;
   if (measurement_step_ <= 0) return;
   const double dt = measurement_step_;
-  filtered_ += filterShare(dt, config_.filter_time_constant) * (staticForce(state, dt) - filtered_);
+  filtered_ += filterShare(dt, config_.filter_time_constant) * (staticForce(state, terms, dt) - filtered_);
   const bool still = state.endpoint.twist.head<3>().norm() < config_.tare_speed_max;
   if (config_.tare_while_pen_up && pen_up && still && (filtered_ - bias_).norm() < config_.tare_gate) {
     bias_ += filterShare(dt, config_.tare_time_constant) * (filtered_ - bias_);
@@ -93,7 +107,8 @@ void GuardedController::reset(const RobotState& state) {
     hold_ = state.right.position;
     has_hold_ = true;
   }
-  force_.reset(state);
+  computeAllTerms(chain_, state.right.position, state.right.velocity, terms_);
+  force_.reset(state, terms_);
   resetLaw(state);
 }
 
@@ -142,7 +157,9 @@ void GuardedController::update(const ControlInput& input, ControlOutput& output)
   } else {
     hold_ = state.right.position;
     has_hold_ = true;
-    force_.update(state, input.rMo, !target.drawing, input.period);
+    // The arm's terms once for the tick, for the estimate and the law.
+    computeAllTerms(chain_, state.right.position, state.right.velocity, terms_);
+    force_.update(state, terms_, input.rMo, !target.drawing, input.period);
     output.force_in_sheet = force_.forceInSheet();
     output.normal_force = force_.pressingForce();
     const double stop = config_.safety.joint_limit_stop_margin;
@@ -152,7 +169,7 @@ void GuardedController::update(const ControlInput& input, ControlOutput& output)
     } else if (output.normal_force > config_.safety.pen_force_limit) {
       output.status = ControlStatus::kPenForceLimit;
     } else {
-      output.status = computeLaw(input, force_, output);
+      output.status = computeLaw(input, terms_, force_, output);
       if (output.status == ControlStatus::kOk) {
         clampCommand(input, output);
         if (!output.command.values.allFinite()) output.status = ControlStatus::kNonFiniteValue;

@@ -8,6 +8,7 @@
 
 #include "control/controller_config.h"
 #include "control/drawing_controller.h"
+#include "model/arm_terms.h"
 
 namespace baxter {
 
@@ -20,10 +21,16 @@ class PenForceEstimate {
   // Reads the estimate of the arm whose chain is given (kept by reference).
   PenForceEstimate(const ArmChain& pen_chain, const ForceEstimateConfig& config);
 
-  // Starts from a state in which the pen touches nothing and the arm is still.
+  // Starts from a state in which the pen touches nothing and the arm is still;
+  // terms are the chain's at that state (computeAllTerms).
+  void reset(const RobotState& state, const ArmTerms& terms);
+  // One tick: the state and the chain's terms at it (the tick's one
+  // computation, shared with the law), the believed sheet pose, and whether
+  // the pen is meant to be up (then a still arm's estimate is the bias).
+  void update(const RobotState& state, const ArmTerms& terms, const Eigen::Isometry3d& rMo, bool pen_up,
+              double period);
+  // The same, computing the chain's terms at the state itself.
   void reset(const RobotState& state);
-  // One tick: the state, the believed sheet pose, and whether the pen is
-  // meant to be up (then a still arm's estimate is the bias).
   void update(const RobotState& state, const Eigen::Isometry3d& rMo, bool pen_up, double period);
 
   // N, force on the pen tip in the sheet frame (z into the paper).
@@ -41,7 +48,7 @@ class PenForceEstimate {
  private:
   // N, the wrench estimate without the arm's own dynamic torques; dt is the
   // time since the previous measurement (0: the first).
-  Eigen::Vector3d staticForce(const RobotState& state, double dt);
+  Eigen::Vector3d staticForce(const RobotState& state, const ArmTerms& terms, double dt);
 
   const ArmChain& chain_;
   ForceEstimateConfig config_;
@@ -77,9 +84,11 @@ class GuardedController : public DrawingController {
   // The law's own state from the measured state.
   virtual void resetLaw(const RobotState& state) = 0;
   // One tick of the law: fills output.command and what it logs; returns
-  // kOk or the trouble it found. The guard clamps the command afterwards.
-  virtual ControlStatus computeLaw(const ControlInput& input, const PenForceEstimate& force,
-                                   ControlOutput& output) noexcept = 0;
+  // kOk or the trouble it found. terms are the chain's at the measured state,
+  // computed once this tick and already used by the force estimate. The
+  // guard clamps the command afterwards.
+  virtual ControlStatus computeLaw(const ControlInput& input, const ArmTerms& terms,
+                                   const PenForceEstimate& force, ControlOutput& output) noexcept = 0;
   // N·m, the law's own torque clamp (within Baxter's effort limits).
   void setTorqueLimit(const JointVector& limit);
 
@@ -89,6 +98,7 @@ class GuardedController : public DrawingController {
   ArmChain chain_;
   ControllerConfig config_;
   PenForceEstimate force_;                  // refers to chain_
+  ArmTerms terms_;                          // the chain's at this tick's measured state
   JointVector lower_, upper_;               // rad, the URDF's limits
   JointVector speed_limit_;                 // rad/s
   JointVector torque_limit_;                // N·m

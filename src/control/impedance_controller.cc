@@ -35,8 +35,8 @@ void ImpedanceController::resetLaw(const RobotState& state) {
   drawing_ = false;
 }
 
-ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const PenForceEstimate& force,
-                                              ControlOutput& output) noexcept {
+ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const ArmTerms& terms,
+                                              const PenForceEstimate& force, ControlOutput& output) noexcept {
   const ImpedanceConfig& c = config().impedance;
   const double dt = input.period;
   const double dt_force = force.measurementStep();  // the force loop integrates measurements
@@ -47,7 +47,7 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
   const Eigen::Vector3d normal = sheet.col(2);
   const JointVector& q = input.state.right.position;
   const JointVector& dq = input.state.right.velocity;
-  const Eigen::Isometry3d pose = chain().tipPose(q);
+  const Eigen::Isometry3d& pose = terms.tip_pose;
   // m, how far the pen tip is into the paper beyond the plan.
   const double depth = normal.dot(pose.translation() - input.target.position);
 
@@ -100,7 +100,7 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
   // The IK gives the posture the null space is pulled towards.
   if (!ik_.step(reference, dt)) return ControlStatus::kNonFiniteValue;
 
-  const ArmJacobian jacobian = chain().jacobian(q);
+  const ArmJacobian& jacobian = terms.jacobian;
   const Eigen::Matrix3d rotation = pose.linear();
 
   // Task coordinates: the pen tip along the sheet's x, y, z, then the tilt
@@ -118,7 +118,7 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
   // The task-space inertia Lambda = (J H^-1 J^T)^-1 couples the directions
   // (see decouple_directions) and makes the null space dynamically
   // consistent.
-  const JointMatrix inertia = chain().massMatrix(q);
+  const JointMatrix& inertia = terms.mass_matrix;
   const Eigen::LDLT<JointMatrix> inertia_ldlt(inertia);
   const Eigen::Matrix<double, kArmJoints, 5> inverse_inertia_jt = inertia_ldlt.solve(j_task.transpose());
   const TaskMatrix task_mobility = j_task * inverse_inertia_jt + 1e-6 * TaskMatrix::Identity();
@@ -168,16 +168,16 @@ ControlStatus ImpedanceController::computeLaw(const ControlInput& input, const P
       posture_stiffness_.cwiseProduct(ik_.state().position - q) - posture_damping_.cwiseProduct(dq);
 
   JointVector torque = j_task.transpose() * wrench + null_space_t * posture;
-  if (c.compensate_coriolis) torque += chain().coriolisTorques(q, dq);
+  if (c.compensate_coriolis) torque += terms.coriolis;
   if (c.effort_feedback_gain > 0) {
     // The series springs measure the torque that reaches each link: closing
     // the loop on it overcomes the gears' friction, which torque mode
     // otherwise subtracts from the command. The robot's own compensation
     // is taken as the URDF's G(q).
-    const JointVector delivered_wanted = torque + chain().gravityTorques(q);
+    const JointVector delivered_wanted = torque + terms.gravity;
     torque += c.effort_feedback_gain * (delivered_wanted - input.state.right.effort);
   }
-  if (!c.robot_compensates_gravity) torque += chain().gravityTorques(q);
+  if (!c.robot_compensates_gravity) torque += terms.gravity;
 
   output.desired_position = ik_.state().position;
   output.height_offset = offset_;

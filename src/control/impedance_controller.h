@@ -28,7 +28,7 @@ class ImpedanceController : public GuardedController {
 
  protected:
   void resetLaw(const RobotState& state) override;
-  ControlStatus computeLaw(const ControlInput& input, const PenForceEstimate& force,
+  ControlStatus computeLaw(const ControlInput& input, const ArmTerms& terms, const PenForceEstimate& force,
                            ControlOutput& output) noexcept override;
 
  private:

@@ -20,7 +20,8 @@ void JointTorqueController::resetLaw(const RobotState& state) {
   velocity_.setZero();
 }
 
-ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const PenForceEstimate& force,
+ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const ArmTerms& terms,
+                                                const PenForceEstimate& force,
                                                 ControlOutput& output) noexcept {
   const JointTorqueConfig& c = config().joint_torque;
   const JointVector& q = input.state.right.position;
@@ -41,9 +42,9 @@ ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const
   if (input.target.drawing) {
     Eigen::Matrix<double, 6, 1> push = Eigen::Matrix<double, 6, 1>::Zero();
     push.head<3>() = c.pen_push_force * input.rMo.linear().col(2);
-    torque += chain().jacobian(q).transpose() * push;
+    torque += terms.jacobian.transpose() * push;
   }
-  if (!c.robot_compensates_gravity) torque += chain().gravityTorques(q);
+  if (!c.robot_compensates_gravity) torque += terms.gravity;
 
   output.desired_position = q_desired;
   output.height_offset = 0.0;

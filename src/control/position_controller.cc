@@ -12,8 +12,8 @@ void PositionController::start(RobotBackend& robot, const RobotState& state) {
 
 void PositionController::resetLaw(const RobotState& state) { ik_.reset(state.right.position); }
 
-ControlStatus PositionController::computeLaw(const ControlInput& input, const PenForceEstimate&,
-                                             ControlOutput& output) noexcept {
+ControlStatus PositionController::computeLaw(const ControlInput& input, const ArmTerms&,
+                                             const PenForceEstimate&, ControlOutput& output) noexcept {
   if (!ik_.step(input.target, input.period)) return ControlStatus::kNonFiniteValue;
   output.desired_position = ik_.state().position;
   output.height_offset = 0.0;

@@ -25,7 +25,8 @@ void VelocityForceController::resetLaw(const RobotState& state) {
   offset_ = 0.0;
 }
 
-ControlStatus VelocityForceController::computeLaw(const ControlInput& input, const PenForceEstimate& force,
+ControlStatus VelocityForceController::computeLaw(const ControlInput& input, const ArmTerms&,
+                                                  const PenForceEstimate& force,
                                                   ControlOutput& output) noexcept {
   const ForceAdaptiveHeightConfig& adapt = config().velocity;
   const bool pen_up = !input.target.drawing;

@@ -24,7 +24,7 @@ class VelocityForceController : public GuardedController {
 
  protected:
   void resetLaw(const RobotState& state) override;
-  ControlStatus computeLaw(const ControlInput& input, const PenForceEstimate& force,
+  ControlStatus computeLaw(const ControlInput& input, const ArmTerms& terms, const PenForceEstimate& force,
                            ControlOutput& output) noexcept override;
 
  private:

@@ -61,7 +61,7 @@ JointVector ArmChain::effortLimits() const {
   return v;
 }
 
-void ArmChain::jointPoses(const JointVector& q, std::array<Eigen::Isometry3d, kArmJoints>& poses) const {
+void ArmChain::jointPoses(const JointVector& q, ChainPoses& poses) const {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   for (int i = 0; i < kArmJoints; ++i) {
     pose = pose * joints_[i].parent_to_joint;
@@ -71,14 +71,22 @@ void ArmChain::jointPoses(const JointVector& q, std::array<Eigen::Isometry3d, kA
 }
 
 Eigen::Isometry3d ArmChain::tipPose(const JointVector& q) const {
-  std::array<Eigen::Isometry3d, kArmJoints> poses;
+  ChainPoses poses;
   jointPoses(q, poses);
+  return tipPose(poses);
+}
+
+Eigen::Isometry3d ArmChain::tipPose(const ChainPoses& poses) const {
   return poses[kArmJoints - 1] * last_joint_to_tip_;
 }
 
 ArmJacobian ArmChain::jacobian(const JointVector& q) const {
-  std::array<Eigen::Isometry3d, kArmJoints> poses;
+  ChainPoses poses;
   jointPoses(q, poses);
+  return jacobian(poses);
+}
+
+ArmJacobian ArmChain::jacobian(const ChainPoses& poses) const {
   const Eigen::Vector3d tip = (poses[kArmJoints - 1] * last_joint_to_tip_).translation();
   ArmJacobian jac;
   for (int i = 0; i < kArmJoints; ++i) {
@@ -91,9 +99,13 @@ ArmJacobian ArmChain::jacobian(const JointVector& q) const {
 
 JointVector ArmChain::inverseDynamics(const JointVector& q, const JointVector& dq, const JointVector& ddq,
                                       bool with_gravity) const {
-  std::array<Eigen::Isometry3d, kArmJoints> poses;
+  ChainPoses poses;
   jointPoses(q, poses);
+  return inverseDynamics(poses, dq, ddq, with_gravity);
+}
 
+JointVector ArmChain::inverseDynamics(const ChainPoses& poses, const JointVector& dq, const JointVector& ddq,
+                                      bool with_gravity) const {
   // Forward pass in base coordinates; moments are taken about each joint
   // origin. The base accelerates upwards to stand for gravity.
   std::array<Eigen::Vector3d, kArmJoints> force, moment, origin, com_offset;
@@ -144,9 +156,12 @@ JointVector ArmChain::coriolisTorques(const JointVector& q, const JointVector& d
 }
 
 JointMatrix ArmChain::massMatrix(const JointVector& q) const {
-  std::array<Eigen::Isometry3d, kArmJoints> poses;
+  ChainPoses poses;
   jointPoses(q, poses);
+  return massMatrix(poses);
+}
 
+JointMatrix ArmChain::massMatrix(const ChainPoses& poses) const {
   // Spatial inertias about the base origin, (angular; linear) ordering,
   // accumulated from the tip inwards into composite bodies.
   using Matrix6 = Eigen::Matrix<double, 6, 6>;

@@ -16,6 +16,9 @@ using JointMatrix = Eigen::Matrix<double, kArmJoints, kArmJoints>;
 // Rows 0-2 linear velocity of the tip point, rows 3-5 angular velocity, both
 // in the chain's base frame (MuJoCo's jacp over jacr).
 using ArmJacobian = Eigen::Matrix<double, 6, kArmJoints>;
+// baseMjoint_i for every joint of the chain (the frame after its rotation):
+// the forward kinematics every other quantity of the chain is computed from.
+using ChainPoses = std::array<Eigen::Isometry3d, kArmJoints>;
 
 // One revolute joint of the chain and the rigid body it moves.
 struct ChainJoint {
@@ -66,7 +69,7 @@ class ArmChain {
   // baseMtip: the tip frame in the base frame.
   Eigen::Isometry3d tipPose(const JointVector& q) const;
   // baseMjoint_i for every joint (the frame after its rotation).
-  void jointPoses(const JointVector& q, std::array<Eigen::Isometry3d, kArmJoints>& poses) const;
+  void jointPoses(const JointVector& q, ChainPoses& poses) const;
   // Geometric Jacobian of the tip origin.
   ArmJacobian jacobian(const JointVector& q) const;
 
@@ -78,6 +81,15 @@ class ArmChain {
   JointVector coriolisTorques(const JointVector& q, const JointVector& dq) const;
   // Recursive Newton-Euler: H ddq + C dq + (with_gravity ? G : 0).
   JointVector inverseDynamics(const JointVector& q, const JointVector& dq, const JointVector& ddq,
+                              bool with_gravity = true) const;
+
+  // The same quantities from joint poses computed once (jointPoses), so that
+  // a control tick runs the forward kinematics once; each gives exactly what
+  // its overload on q gives.
+  Eigen::Isometry3d tipPose(const ChainPoses& poses) const;
+  ArmJacobian jacobian(const ChainPoses& poses) const;
+  JointMatrix massMatrix(const ChainPoses& poses) const;
+  JointVector inverseDynamics(const ChainPoses& poses, const JointVector& dq, const JointVector& ddq,
                               bool with_gravity = true) const;
 
  private:
