@@ -6,10 +6,17 @@
 // Torque mode: Baxter adds its own gravity compensation (see
 // JointTorqueController), so G(q) is not added unless the session
 // suppresses the robot's.
+// Each tick: the contact state machine (control/impedance_contact.h) places
+// the normal equilibrium and ramps the drawing gains, the IK gives the
+// posture, the pure law (control/operational_space_law.h) gives the torques
+// from the arm's terms the guard computed once for the tick (shared with the
+// force estimate), and the torque-mode compensation is added.
 #pragma once
 
 #include "control/guarded_controller.h"
+#include "control/impedance_contact.h"
 #include "control/inverse_kinematics.h"
+#include "control/operational_space_law.h"
 
 namespace baxter {
 
@@ -23,8 +30,10 @@ class ImpedanceController : public GuardedController {
   std::string name() const override { return "impedance"; }
   // The IK that gives the desired joint positions.
   const InverseKinematics& inverseKinematics() const { return ik_; }
+  // The contact state machine.
+  const ImpedanceContact& contact() const { return contact_; }
   // m, the normal equilibrium's shift into the paper found by the force loop.
-  double heightOffset() const { return offset_; }
+  double heightOffset() const { return contact_.offset(); }
 
  protected:
   void resetLaw(const RobotState& state) override;
@@ -33,12 +42,10 @@ class ImpedanceController : public GuardedController {
 
  private:
   InverseKinematics ik_;
-  JointVector posture_stiffness_, posture_damping_;
-  double offset_ = 0.0;         // m, into the paper
-  double contact_share_ = 0.0;  // 0 pen up, 1 drawing, ramped in between
-  double surface_depth_ = 0.0;  // m, the pen's depth beyond the plan when it last pressed
-  bool in_contact_ = false;
-  bool drawing_ = false;  // the previous tick's target was drawing
+  ImpedanceContact contact_;
+  OperationalSpaceGains gains_;  // the posture's fixed, the task's set each tick
+  OperationalSpaceInput law_input_;
+  OperationalSpaceOutput law_output_;
 };
 
 }  // namespace baxter
