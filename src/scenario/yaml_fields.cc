@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -74,23 +75,26 @@ void YamlSection::number(const std::string& key, double& value, double min, doub
   effective_[key] = numberNode(value);
 }
 
-void YamlSection::integer(const std::string& key, int& value, int min, int max) {
+long long YamlSection::wholeNumber(const std::string& key, long long current, long long min, long long max) {
   read_.push_back(key);
-  if (has(key)) {
-    const YAML::Node n = node_[key];
-    long long parsed = 0;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      parsed = n.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(key, scalarText(n) + " is not a whole number");
-    }
-    if (parsed < min || parsed > max) {
-      fail(key, std::to_string(parsed) + " is out of range [" + std::to_string(min) + ", " +
-                    std::to_string(max) + "]");
-    }
-    value = static_cast<int>(parsed);
+  if (!has(key)) return current;
+  const YAML::Node n = node_[key];
+  long long parsed = 0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+    parsed = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    fail(key, scalarText(n) + " is not a whole number");
   }
+  if (parsed < min || parsed > max) {
+    fail(key, std::to_string(parsed) + " is out of range [" + std::to_string(min) + ", " +
+                  std::to_string(max) + "]");
+  }
+  return parsed;
+}
+
+void YamlSection::integer(const std::string& key, int& value, int min, int max) {
+  value = static_cast<int>(wholeNumber(key, value, min, max));
   effective_[key] = value;
 }
 
@@ -156,22 +160,11 @@ void YamlSection::numbers(const std::string& key, double* value, size_t count, d
 
 void YamlSection::integer(const std::string& key, std::uint64_t& value, std::uint64_t min,
                           std::uint64_t max) {
-  read_.push_back(key);
-  if (has(key)) {
-    const YAML::Node n = node_[key];
-    long long parsed = 0;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      parsed = n.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(key, scalarText(n) + " is not a whole number");
-    }
-    if (parsed < 0 || static_cast<std::uint64_t>(parsed) < min || static_cast<std::uint64_t>(parsed) > max) {
-      fail(key, std::to_string(parsed) + " is out of range [" + std::to_string(min) + ", " +
-                    std::to_string(max) + "]");
-    }
-    value = static_cast<std::uint64_t>(parsed);
-  }
+  // Seeds and counts: far below 2^63.
+  const auto limit = [](std::uint64_t v) {
+    return static_cast<long long>(std::min<std::uint64_t>(v, std::numeric_limits<long long>::max()));
+  };
+  value = static_cast<std::uint64_t>(wholeNumber(key, limit(value), limit(min), limit(max)));
   effective_[key] = value;
 }
 

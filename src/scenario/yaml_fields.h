@@ -95,6 +95,8 @@ class YamlSection {
 
  private:
   std::string where(const std::string& key) const;
+  // The whole number at key in [min, max], or current when it is absent.
+  long long wholeNumber(const std::string& key, long long current, long long min, long long max);
   YAML::Node node_;
   std::string file_;
   std::string path_;
