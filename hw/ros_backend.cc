@@ -26,7 +26,6 @@
 
 #include "model/model_files.h"
 #include "ros_conversions.h"
-#include "ros_recording.h"
 #include "ros_runtime.h"
 
 namespace baxter {
@@ -382,11 +381,7 @@ std::unique_ptr<RosBaxter> RosBaxter::connect(const RosBackendOptions& options) 
 
 RosBaxter::~RosBaxter() {
   if (!impl_->fault) impl_->exitControlMode();
-  {
-    std::lock_guard<std::mutex> lock(impl_->bag_mutex);
-    if (impl_->recording) impl_->bag.close();
-    impl_->recording = false;
-  }
+  stopRecording();
   // Let the last commands leave before the node goes.
   ros::WallDuration(0.05).sleep();
   impl_->spinner->stop();
@@ -438,11 +433,9 @@ void RosBaxter::exitControlMode() { impl_->exitControlMode(); }
 
 RosLoopFigures RosBaxter::loopFigures() const { return impl_->figures; }
 
-void RosBaxter::recordSession(const std::string& scenario_yaml, const PenTrajectory& trajectory,
-                              const SessionResult& result) {
+void RosBaxter::stopRecording() {
   std::lock_guard<std::mutex> lock(impl_->bag_mutex);
   if (!impl_->recording) return;
-  writeSessionRecord(impl_->bag, ros::Time::now().toSec(), scenario_yaml, trajectory, result);
   impl_->bag.close();
   impl_->recording = false;
 }

@@ -2,7 +2,8 @@
 // (joint_states, endpoint_state, state, the hand camera) in, joint commands
 // out, with a watchdog that stops the robot cleanly on stale joint states, a
 // silent camera, a disabled or faulted robot and Ctrl-C. Every message in
-// and out can be recorded into a bag. No ROS header here (the
+// and out can be recorded into a bag; what a program adds to that bag is
+// the program's (hw/ros_recording.h). No ROS header here (the
 // implementation keeps them), so that the programs can use it as they use
 // the twin.
 #pragma once
@@ -13,8 +14,6 @@
 
 #include "backend/robot_backend.h"
 #include "model/robot_model.h"
-#include "planning/pen_trajectory.h"
-#include "session/drawing_session.h"
 
 namespace baxter {
 
@@ -74,10 +73,10 @@ class RosBaxter : public RobotBackend {
   void exitControlMode();
 
   RosLoopFigures loopFigures() const;
-  // Stores the session's own data (scenario, trajectory, ticks, sheet,
-  // pictures, outcome) in the bag beside the recorded topics, and closes it.
-  void recordSession(const std::string& scenario_yaml, const PenTrajectory& trajectory,
-                     const SessionResult& result);
+  // Stops recording the robot's messages and closes the bag (the
+  // destructor does it too); the bag may then be read or added to. Nothing
+  // without a bag.
+  void stopRecording();
 
   // RobotBackend
   void read(RobotState& state) override;

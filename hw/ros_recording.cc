@@ -1,5 +1,7 @@
 #include "ros_recording.h"
 
+#include <ros/init.h>
+#include <ros/time.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -94,8 +96,10 @@ void writeFrame(rosbag::Bag& bag, const ros::Time& time, const char* image_topic
 
 }  // namespace
 
-void writeSessionRecord(rosbag::Bag& bag, double stamp, const std::string& scenario_yaml,
-                        const PenTrajectory& trajectory, const SessionResult& result) {
+void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& record) {
+  const std::string& scenario_yaml = record.scenario_yaml;
+  const PenTrajectory& trajectory = record.trajectory;
+  const SessionResult& result = record.result;
   const ros::Time time(stamp);
   std_msgs::String scenario;
   scenario.data = scenario_yaml;
@@ -150,6 +154,20 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const std::string& scena
   std_msgs::String text;
   text.data = outcome.dump();
   bag.write(kRecordedOutcomeTopic, time, text);
+}
+
+void appendSessionRecord(const std::string& bag_path, const SessionRecord& record) {
+  // The robot's messages carry ROS time (ros::Time::now() when they were
+  // recorded); the record comes after them on the same clock.
+  const double stamp = ros::isInitialized() ? ros::Time::now().toSec() : ros::WallTime::now().toSec();
+  rosbag::Bag bag;
+  try {
+    bag.open(bag_path, rosbag::bagmode::Append);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(bag_path + ": cannot add the session's record to the bag (" + e.what() + ")");
+  }
+  writeSessionRecord(bag, stamp, record);
+  bag.close();
 }
 
 RecordedSession readSessionRecord(const std::string& bag_path) {

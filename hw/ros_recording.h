@@ -1,15 +1,16 @@
-// A drawing on the robot, kept in a rosbag: the robot's topics as they came
-// and went, and the session's own data (scenario, planned trajectory, every
-// control tick, the sheet estimate, the camera pictures, the outcome) on
-// /baxter_draw/... topics, so that `baxter-draw report BAG` can rebuild the
-// run's pictures, plots and report. No ROS header here.
+// A drawing on the robot, kept in a rosbag: RosBaxter records the robot's
+// topics as they came and went; once it has closed the bag, the recorder
+// here adds the session's record (src/session/session_record.h: scenario,
+// planned trajectory, every control tick, the sheet estimate, the camera
+// pictures, the outcome) on /baxter_draw/... topics, so that `baxter-draw
+// report BAG` can rebuild the run's pictures, plots and report. The robot
+// backend knows nothing of the session. No ROS header here.
 #pragma once
 
 #include <map>
 #include <string>
 
-#include "planning/pen_trajectory.h"
-#include "session/drawing_session.h"
+#include "session/session_record.h"
 
 namespace rosbag {
 class Bag;
@@ -24,17 +25,18 @@ extern const char* const kRecordedTicksTopic;       // std_msgs/Float64MultiArra
 extern const char* const kRecordedSheetTopic;       // std_msgs/Float64MultiArray
 extern const char* const kRecordedOutcomeTopic;     // std_msgs/String, JSON
 
-// Writes the session's data into an open bag at the given time (s since
+// Writes the session's record into an open bag at the given time (s since
 // the epoch).
-void writeSessionRecord(rosbag::Bag& bag, double stamp, const std::string& scenario_yaml,
-                        const PenTrajectory& trajectory, const SessionResult& result);
+void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& record);
 
-struct RecordedSession {
-  std::string scenario_yaml;
-  PenTrajectory trajectory;
-  // The log, sheet estimate, camera pictures and outcome; the pictures'
-  // evaluation is left to DrawingSession::evaluate.
-  SessionResult result;
+// Adds the session's record to the closed bag at bag_path (the robot's
+// recording of the run, RosBaxter::stopRecording), stamped now (ROS time
+// once roscpp runs, as the robot's messages were); throws naming the bag
+// when it cannot be written.
+void appendSessionRecord(const std::string& bag_path, const SessionRecord& record);
+
+// A session's record read back from a bag, with what the bag held.
+struct RecordedSession : SessionRecord {
   std::map<std::string, long> topic_counts;  // messages per recorded topic
   double duration_s = 0.0;                   // from the first to the last message
 };

@@ -77,7 +77,11 @@ class RosRobotBackend : public OpenedBackend {
   void finishDrawing(const DrawingRunResult& run, nlohmann::json& metrics,
                      std::map<std::string, std::string>& files) override {
     robot_->exitControlMode();
-    robot_->recordSession(run.context.effective_scenario, run.plan.trajectory, run.session);
+    robot_->stopRecording();
+    if (!bag_.empty()) {
+      appendSessionRecord(bag_,
+                          SessionRecord{run.context.effective_scenario, run.plan.trajectory, run.session});
+    }
     const RosLoopFigures loop = robot_->loopFigures();
     metrics["ros_ticks"] = loop.ticks;
     metrics["ros_missed_ticks"] = loop.missed_ticks;
@@ -189,12 +193,7 @@ void renderScenePictures(const std::string& out_dir, const std::string& pose) {
 RecordedRun readRecordedRun(const std::string& bag_path) {
 #ifdef BAXTER_HAVE_ROS
   RecordedSession record = readSessionRecord(bag_path);
-  RecordedRun run;
-  run.scenario_yaml = std::move(record.scenario_yaml);
-  run.trajectory = std::move(record.trajectory);
-  run.result = std::move(record.result);
-  run.topic_counts = std::move(record.topic_counts);
-  return run;
+  return RecordedRun{std::move(static_cast<SessionRecord&>(record)), std::move(record.topic_counts)};
 #else
   notBuilt("ros", bag_path + ": reading a robot's recording");
 #endif

@@ -20,6 +20,7 @@
 #include "model/robot_model.h"
 #include "planning/shapes.h"
 #include "session/drawing_run.h"
+#include "session/session_record.h"
 
 namespace baxter {
 
@@ -45,9 +46,10 @@ class OpenedBackend {
   virtual const JointPoses& poses() const = 0;
   // The twin's ground truth; null on the robot.
   virtual const SimulationTruth* truth() const { return nullptr; }
-  // After a drawing: the backend leaves its control modes and adds what it
-  // measured (metrics) and recorded (files: name in the folder -> where it
-  // is now).
+  // After a drawing: the backend leaves its control modes, keeps the
+  // session's record beside its own recording (the robot's bag), and adds
+  // what it measured (metrics) and recorded (files: name in the folder ->
+  // where it is now).
   virtual void finishDrawing(const DrawingRunResult& run, nlohmann::json& metrics,
                              std::map<std::string, std::string>& files) {
     (void)run, (void)metrics, (void)files;
@@ -86,12 +88,10 @@ void confirmMotion(const RobotBackend& robot, const std::string& plan);
 // overview), written into out_dir; throws when the build has no twin.
 void renderScenePictures(const std::string& out_dir, const std::string& pose);
 
-// A recording of a robot run (run.bag), read back: throws when the build
-// has no ROS backend.
-struct RecordedRun {
-  std::string scenario_yaml;
-  PenTrajectory trajectory;
-  SessionResult result;
+// A recording of a robot run (run.bag), read back: the session's record
+// and the messages the bag holds per topic. Throws when the build has no
+// ROS backend.
+struct RecordedRun : SessionRecord {
   std::map<std::string, long> topic_counts;
 };
 RecordedRun readRecordedRun(const std::string& bag_path);
