@@ -416,6 +416,10 @@ void MujocoTwin::updateInk() {
   inking_ = true;
 }
 
+cv::Point2d MujocoTwin::inkPixel(const Eigen::Vector2d& sheet_point) const {
+  return scene_->paperPixel(sheet_point);
+}
+
 void MujocoTwin::addInk(const cv::Mat& mask) {
   if (mask.type() != CV_8UC1 || mask.size() != ink_.size()) {
     throw std::invalid_argument("addInk: the mask must be 8-bit and the size of the ink image");

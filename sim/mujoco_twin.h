@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "backend/robot_backend.h"
+#include "backend/sheet_ink.h"
 #include "backend/simulation_truth.h"
 #include "backend/twin_config.h"
 #include "twin_scene.h"
 
 namespace baxter {
 
-class MujocoTwin : public RobotBackend, public SimulationTruth {
+class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk {
  public:
   // Builds the twin; throws naming the file or field on a set-up error. Empty
   // paths mean the models/ folder's files.
@@ -44,7 +45,7 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
   double truePenForce() const override { return pen_force_; }
   Eigen::Vector3d truePenTipInSheet() const override;
   const cv::Mat& inkImage() const override { return ink_; }
-  double inkPixelsPerMetre() const override;
+  double inkPixelsPerMetre() const override;  // SheetInk's too
   const std::vector<ContactInterval>& contactTimeline() const override { return contacts_; }
 
   // Simulation only: the world itself, the configuration it was built from,
@@ -73,17 +74,13 @@ class MujocoTwin : public RobotBackend, public SimulationTruth {
     if (seconds > 0 && std::isfinite(seconds)) config_.command_timeout = std::min(seconds, 5.0);
   }
 
-  // Simulation only, for the game's simulated person: ink put on the paper
-  // by someone other than the robot. mask is 8-bit, the size of inkImage()
-  // and in its sheet coordinates; 255 is full ink, lower values lighter ink
-  // blended with the paper. It goes into the paper texture and, where at
-  // least half dark, into the truth ink image.
-  void addInk(const cv::Mat& mask);
-  // Simulation only: moves the sheet (paper, board, dots and ink) in its
-  // own plane by shift (m, along its own x and y) and a rotation (rad) about
-  // its normal through the zone's centre, as a person who takes the sheet
-  // and puts it back a little off. Call it with the pen off the paper.
-  void moveSheetInPlane(const Eigen::Vector2d& shift, double rotation);
+  // SheetInk: ink put on the paper by someone other than the robot goes
+  // into the paper texture and, where at least half dark, into the truth
+  // ink image; the sheet is a fixed body of the world, moved in place.
+  cv::Size inkImageSize() const override { return ink_.size(); }
+  cv::Point2d inkPixel(const Eigen::Vector2d& sheet_point) const override;
+  void addInk(const cv::Mat& mask) override;
+  void moveSheetInPlane(const Eigen::Vector2d& shift, double rotation) override;
 
  private:
   struct Arm;

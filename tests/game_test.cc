@@ -9,8 +9,8 @@
 
 #include "control/controller_factory.h"
 #include "game/game_session.h"
+#include "game/simulated_person.h"
 #include "mujoco_twin.h"
-#include "simulated_person.h"
 
 namespace baxter {
 namespace {

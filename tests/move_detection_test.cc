@@ -9,8 +9,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "game/move_detection.h"
+#include "game/simulated_person.h"
 #include "mujoco_twin.h"
-#include "simulated_person.h"
 #include "vision/sheet_estimation.h"
 
 namespace baxter {

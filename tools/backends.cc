@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "game/simulated_person.h"
 #include "io/result_folder.h"
 #include "model/model_files.h"
 #include "planning/stroke_files.h"
@@ -17,7 +18,6 @@
 #ifdef BAXTER_HAVE_MUJOCO
 #include "mujoco_model.h"
 #include "mujoco_twin.h"
-#include "simulated_person.h"
 #include "twin_scene.h"
 #endif
 #ifdef BAXTER_HAVE_ROS

@@ -38,8 +38,8 @@ struct MoveRequest {
 };
 
 // The person, as the game sees them: someone who draws a mark on the
-// sheet when asked. A simulated person draws into the twin's paper; a real
-// one is asked at the terminal.
+// sheet when asked. A simulated person (game/simulated_person.h) draws
+// into a simulation's paper; a real one is asked at the terminal.
 class Opponent {
  public:
   virtual ~Opponent() = default;

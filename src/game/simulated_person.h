@@ -1,8 +1,9 @@
 // The game's simulated person: chooses a cell (at random, by minimax or
 // from a script), draws a cross or a circle into it by hand (thick, seeded,
 // a little irregular strokes of random size and place inside the cell)
-// straight into the twin's paper, and may move the sheet a little as one
-// who takes it to draw and puts it back.
+// straight into a simulation's paper, and may move the sheet a little as
+// one who takes it to draw and puts it back. It knows the simulation only
+// through SheetInk (src/backend/sheet_ink.h), which the twin implements.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,9 +13,9 @@
 #include <random>
 #include <vector>
 
+#include "backend/sheet_ink.h"
 #include "game/game_session.h"
 #include "game/tictactoe.h"
-#include "mujoco_twin.h"
 #include "planning/shapes.h"
 
 namespace baxter {
@@ -49,20 +50,21 @@ struct HandDrawnMark {
 HandDrawnMark handDrawnMark(const TicTacToeBoard& board, int cell, Mark mark,
                             const SimulatedPersonConfig& config, std::mt19937_64& rng);
 
-// The mark as ink on the twin's paper texture (8-bit, 255 full ink).
-cv::Mat handDrawnMarkMask(const HandDrawnMark& mark, const MujocoTwin& twin, double darkness = 1.0,
+// The mark as ink on the sheet's paper (8-bit, SheetInk::inkImageSize(),
+// 255 full ink).
+cv::Mat handDrawnMarkMask(const HandDrawnMark& mark, const SheetInk& sheet, double darkness = 1.0,
                           double width_scale = 1.0);
 
 class SimulatedPerson : public Opponent {
  public:
-  SimulatedPerson(MujocoTwin& twin, const TicTacToeBoard& board, std::unique_ptr<MoveChooser> chooser,
+  SimulatedPerson(SheetInk& sheet, const TicTacToeBoard& board, std::unique_ptr<MoveChooser> chooser,
                   const SimulatedPersonConfig& config, std::uint64_t seed);
 
   // The first attempt: maybe moves the sheet, chooses a cell and draws the
   // mark in it; a later one goes over the last mark again, thicker.
   void waitForMove(const MoveRequest& request) override;
 
-  // Draws a mark into the twin's paper (also used by the tests).
+  // Draws a mark into the sheet's paper (also used by the tests).
   const HandDrawnMark& drawMark(int cell, Mark mark);
   // Moves the sheet by a random shift and rotation within the limits.
   void moveSheet();
@@ -71,7 +73,7 @@ class SimulatedPerson : public Opponent {
   const MoveChooser& chooser() const { return *chooser_; }
 
  private:
-  MujocoTwin& twin_;
+  SheetInk& sheet_;
   TicTacToeBoard board_;
   std::unique_ptr<MoveChooser> chooser_;
   SimulatedPersonConfig config_;

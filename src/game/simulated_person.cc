@@ -1,4 +1,4 @@
-#include "simulated_person.h"
+#include "game/simulated_person.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,18 +77,17 @@ HandDrawnMark handDrawnMark(const TicTacToeBoard& board, int cell, Mark mark,
   return m;
 }
 
-cv::Mat handDrawnMarkMask(const HandDrawnMark& mark, const MujocoTwin& twin, double darkness,
+cv::Mat handDrawnMarkMask(const HandDrawnMark& mark, const SheetInk& sheet, double darkness,
                           double width_scale) {
-  const TwinScene& scene = twin.scene();
-  cv::Mat mask = cv::Mat::zeros(twin.inkImage().size(), CV_8UC1);
+  cv::Mat mask = cv::Mat::zeros(sheet.inkImageSize(), CV_8UC1);
   constexpr int kShift = 3;
-  const double px_per_m = twin.inkPixelsPerMetre();
+  const double px_per_m = sheet.inkPixelsPerMetre();
   for (const auto& stroke : mark.strokes) {
     for (size_t i = 1; i < stroke.size(); ++i) {
       // The pen's width swells and thins a little along the stroke.
       const double t = static_cast<double>(i) / stroke.size();
       const double width = mark.stroke_width * width_scale * (1 + 0.12 * std::sin(5 * t + mark.size * 1e3));
-      const cv::Point2d a = scene.paperPixel(stroke[i - 1]), b = scene.paperPixel(stroke[i]);
+      const cv::Point2d a = sheet.inkPixel(stroke[i - 1]), b = sheet.inkPixel(stroke[i]);
       cv::line(mask, cv::Point(cvRound(a.x * (1 << kShift)), cvRound(a.y * (1 << kShift))),
                cv::Point(cvRound(b.x * (1 << kShift)), cvRound(b.y * (1 << kShift))), cv::Scalar(255),
                std::max(1, static_cast<int>(std::lround(width * px_per_m))), cv::LINE_AA, kShift);
@@ -98,27 +97,27 @@ cv::Mat handDrawnMarkMask(const HandDrawnMark& mark, const MujocoTwin& twin, dou
   return mask;
 }
 
-SimulatedPerson::SimulatedPerson(MujocoTwin& twin, const TicTacToeBoard& board,
+SimulatedPerson::SimulatedPerson(SheetInk& sheet, const TicTacToeBoard& board,
                                  std::unique_ptr<MoveChooser> chooser, const SimulatedPersonConfig& config,
                                  std::uint64_t seed)
-    : twin_(twin), board_(board), chooser_(std::move(chooser)), config_(config), rng_(seed) {}
+    : sheet_(sheet), board_(board), chooser_(std::move(chooser)), config_(config), rng_(seed) {}
 
 const HandDrawnMark& SimulatedPerson::drawMark(int cell, Mark mark) {
   marks_.push_back(handDrawnMark(board_, cell, mark, config_, rng_));
-  twin_.addInk(handDrawnMarkMask(marks_.back(), twin_, config_.darkness));
+  sheet_.addInk(handDrawnMarkMask(marks_.back(), sheet_, config_.darkness));
   return marks_.back();
 }
 
 void SimulatedPerson::moveSheet() {
   const Eigen::Vector2d shift(uniform(rng_, -1, 1) * config_.max_sheet_shift,
                               uniform(rng_, -1, 1) * config_.max_sheet_shift);
-  twin_.moveSheetInPlane(shift, uniform(rng_, -1, 1) * config_.max_sheet_rotation);
+  sheet_.moveSheetInPlane(shift, uniform(rng_, -1, 1) * config_.max_sheet_rotation);
 }
 
 void SimulatedPerson::waitForMove(const MoveRequest& request) {
   if (request.attempt > 1 && !marks_.empty()) {
     // Told the mark was not taken: over it again, thicker and darker.
-    twin_.addInk(handDrawnMarkMask(marks_.back(), twin_, 1.0, config_.retry_width_gain));
+    sheet_.addInk(handDrawnMarkMask(marks_.back(), sheet_, 1.0, config_.retry_width_gain));
     return;
   }
   if (uniform(rng_, 0, 1) < config_.sheet_move_probability) moveSheet();
