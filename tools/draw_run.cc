@@ -20,6 +20,7 @@
 #include "io/text_file.h"
 #include "model/model_files.h"
 #include "report/drawing_report.h"
+#include "report/metric_table.h"
 #include "session/drawing_run.h"
 
 namespace baxter {
@@ -408,9 +409,7 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
   }
 
   // Aggregate the runs that finished their drawing (passed or bounds missed).
-  const char* metrics_names[] = {
-      "match_expected_planned", "match_expected_drawn",       "chamfer_mm",      "coverage",
-      "spurious_ink",           "pen_force_in_band_fraction", "max_pen_force_n", "drawing_time_s"};
+  const std::vector<const MetricInfo*> compared = comparedMetrics();
   std::map<std::string, std::map<std::string, Statistic>> stats;
   std::vector<const Job*> failed, missed;
   for (const Job& job : queue) {
@@ -430,7 +429,8 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
       failed.push_back(&job);
       continue;
     }
-    for (const char* key : metrics_names) {
+    for (const MetricInfo* metric : compared) {
+      const char* key = metric->name;
       if (m.contains(key) && m[key].is_number()) stats[job.name][key].add(m[key].get<double>());
     }
   }
@@ -446,11 +446,26 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
      << runs << " run(s) per scenario, seeds from each scenario's own. Match values "
      << "(matchShapes I1, lower is better) as the thesis's Tables 4 and 5, mean ± std; the thesis's "
         "published values beside them.\n\n";
-  md << "| drawing | controller | exp/planned | thesis exp/planned | exp/drawn | thesis exp/drawn | chamfer "
-        "mm | "
-        "coverage | spurious | force in band |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  // The thesis's published match values stand beside the twin's.
+  auto thesisColumn = [](const MetricInfo& metric) -> const char* {
+    const std::string name = metric.name;
+    return name == "match_expected_planned" ? "thesis exp/planned"
+           : name == "match_expected_drawn" ? "thesis exp/drawn"
+                                            : nullptr;
+  };
+  std::string header = "| drawing | controller |", rule = "|---|---|";
+  for (const MetricInfo* metric : compared) {
+    if (!*metric->compare_heading) continue;
+    header += std::string(" ") + metric->compare_heading + " |";
+    rule += "---|";
+    if (const char* thesis = thesisColumn(*metric)) {
+      header += std::string(" ") + thesis + " |";
+      rule += "---|";
+    }
+  }
+  md << header << "\n" << rule << "\n";
   csv << "scenario,drawing,controller,runs";
-  for (const char* key : metrics_names) csv << "," << key << "_mean," << key << "_std";
+  for (const MetricInfo* metric : compared) csv << "," << metric->name << "_mean," << metric->name << "_std";
   csv << "\n";
   auto csvField = [](const std::string& text) {
     if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -474,13 +489,19 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
       }
     }
     auto& s = stats[name];
-    md << "| " << mdField(drawing) << " | " << controller << " | " << s["match_expected_planned"].text()
-       << " | " << thesis_planned << " | " << s["match_expected_drawn"].text() << " | " << thesis_drawn
-       << " | " << s["chamfer_mm"].text() << " | " << s["coverage"].text(3) << " | "
-       << s["spurious_ink"].text(3) << " | " << s["pen_force_in_band_fraction"].text(3) << " |\n";
+    md << "| " << mdField(drawing) << " | " << controller << " |";
+    for (const MetricInfo* metric : compared) {
+      if (!*metric->compare_heading) continue;
+      md << " " << s[metric->name].text(metric->compare_precision) << " |";
+      if (thesisColumn(*metric))
+        md << " " << (std::string(metric->name) == "match_expected_planned" ? thesis_planned : thesis_drawn)
+           << " |";
+    }
+    md << "\n";
     csv << csvField(name) << "," << csvField(drawing) << "," << controller << ","
         << s["chamfer_mm"].values.size();
-    for (const char* key : metrics_names) csv << "," << s[key].mean() << "," << s[key].stddev();
+    for (const MetricInfo* metric : compared)
+      csv << "," << s[metric->name].mean() << "," << s[metric->name].stddev();
     csv << "\n";
   }
   const double seconds = secondsSince(start);

@@ -16,6 +16,7 @@
 #include "io/child_process.h"
 #include "io/interrupt.h"
 #include "io/text_file.h"
+#include "report/metric_table.h"
 
 namespace baxter {
 
@@ -68,9 +69,9 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   if (result.camera_after.image.empty()) {
     // No picture of the drawing (the session stopped before it): nothing
     // drawn can be measured.
-    for (const char* key :
-         {"match_expected_drawn", "chamfer_mm", "p95_distance_mm", "coverage", "spurious_ink"})
-      m[key] = nullptr;
+    for (const MetricInfo& metric : metricTable()) {
+      if (metric.from_drawn_picture) m[metric.name] = nullptr;
+    }
   }
   if (context.have_truth) {
     const Eigen::Isometry3d& truth = context.true_rMo;
@@ -106,12 +107,11 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
 
 std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Scenario& scenario) {
   std::vector<std::string> violations;
-  // Only a simulation knows the true sheet: on the robot these bounds do not
-  // apply.
-  static const char* const truth_only[] = {"plane_position_error_mm", "plane_normal_error_deg"};
   for (const MetricBound& bound : scenario.bounds) {
-    const bool needs_truth =
-        std::find(std::begin(truth_only), std::end(truth_only), bound.metric) != std::end(truth_only);
+    // Only a simulation knows the true sheet: on the robot these bounds do
+    // not apply.
+    const MetricInfo* info = findMetric(bound.metric);
+    const bool needs_truth = info && info->needs_truth;
     if (needs_truth && !metrics.contains(bound.metric)) continue;
     if (!metrics.contains(bound.metric) || !metrics[bound.metric].is_number()) {
       violations.push_back(bound.metric + " is not available");
@@ -129,7 +129,9 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
     if (!text.str().empty()) violations.push_back(text.str());
   }
   // A drawing whose picture exists but cannot be judged is no pass either.
-  for (const char* key : {"chamfer_mm", "coverage", "spurious_ink"}) {
+  for (const MetricInfo& metric : metricTable()) {
+    if (!metric.must_be_measurable) continue;
+    const char* key = metric.name;
     if (metrics.contains(key) && metrics[key].is_number() && !std::isfinite(metrics[key].get<double>()))
       violations.push_back(std::string(key) + " could not be measured from the final picture");
   }
@@ -267,7 +269,11 @@ std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
   h << "</div>\n<h2>Metrics</h2>\n<table>\n";
   for (const auto& [key, value] : metrics.items()) {
     if (key == "versions") continue;
-    h << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value.dump()) << "</td></tr>\n";
+    const MetricInfo* info = findMetric(key);
+    std::string note = info ? metricNote(*info) : "";
+    if (info) note = std::string(info->meaning) + (note.empty() ? "" : " (" + note + ")");
+    h << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value.dump()) << "</td><td>"
+      << htmlEscape(note) << "</td></tr>\n";
   }
   h << "</table>\n";
   if (plots_missing.empty()) {

@@ -9,21 +9,10 @@
 namespace baxter {
 
 const std::vector<std::string>& boundableMetrics() {
-  static const std::vector<std::string> names = {"match_expected_planned",
-                                                 "match_expected_drawn",
-                                                 "chamfer_mm",
-                                                 "p95_distance_mm",
-                                                 "coverage",
-                                                 "spurious_ink",
-                                                 "planned_chamfer_mm",
-                                                 "planned_coverage",
-                                                 "plane_position_error_mm",
-                                                 "plane_normal_error_deg",
-                                                 "pen_force_in_band_fraction",
-                                                 "max_pen_force_n",
-                                                 "max_joint_torque_nm",
-                                                 "drawing_time_s"};
-  return names;
+  // The one table of metrics (report/metric_table.h) says which may be
+  // bounded; declared here so that this file's includes stay as they are.
+  const std::vector<std::string>& boundableMetricNames();
+  return boundableMetricNames();
 }
 
 namespace {

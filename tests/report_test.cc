@@ -1,0 +1,90 @@
+// The report's figures: the one table of metrics against what metrics.json
+// holds.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "report/drawing_report.h"
+#include "report/metric_table.h"
+#include "scenario/scenario.h"
+
+namespace baxter {
+namespace {
+
+Scenario scenarioOf(const std::string& yaml) { return loadScenarioText(yaml, "test_scenario", "."); }
+
+// A session result with every part the metrics read: a log of a drawing
+// whose true force steps through 3.3, 4.0 and 4.9 N, and a final picture.
+SessionResult aDrawnResult() {
+  SessionResult result;
+  result.completed = true;
+  result.camera_after.image = cv::Mat(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (double force : {3.3, 4.0, 4.9}) {
+    SessionTick tick;
+    tick.drawing = true;
+    tick.stroke = 0;
+    tick.true_force = tick.normal_force = force;
+    result.log.push_back(tick);
+  }
+  return result;
+}
+
+nlohmann::json metricsOf(const SessionResult& result, const Scenario& scenario, bool truth = true) {
+  RunContext context;
+  context.scenario = &scenario;
+  context.have_truth = truth;
+  return drawingMetrics(result, context);
+}
+
+TEST(MetricTable, EveryKeyTheMetricsWriteIsInTheTable) {
+  const Scenario scenario = scenarioOf("name: x\n");
+  SessionResult stopped = aDrawnResult();
+  stopped.completed = false;
+  stopped.stop_reason = "a test";
+  stopped.camera_after.image = cv::Mat();
+  for (const SessionResult& result : {aDrawnResult(), stopped}) {
+    for (bool truth : {true, false}) {
+      const nlohmann::json metrics = metricsOf(result, scenario, truth);
+      for (const auto& item : metrics.items())
+        EXPECT_NE(findMetric(item.key()), nullptr) << item.key() << " is not in the metric table";
+    }
+  }
+}
+
+TEST(MetricTable, EveryBoundableMetricIsWritten) {
+  const Scenario scenario = scenarioOf("name: x\n");
+  const nlohmann::json metrics = metricsOf(aDrawnResult(), scenario);
+  for (const std::string& name : boundableMetricNames()) {
+    EXPECT_TRUE(metrics.contains(name)) << name << " may be bounded but is never written";
+    EXPECT_TRUE(metrics[name].is_number()) << name;
+  }
+}
+
+TEST(MetricTable, TheScenarioBoundsWhatTheTableMarksBoundable) {
+  EXPECT_EQ(boundableMetrics(), boundableMetricNames());
+  EXPECT_EQ(boundableMetricNames().front(), "match_expected_planned");
+  std::set<std::string> names;
+  for (const MetricInfo& metric : metricTable()) EXPECT_TRUE(names.insert(metric.name).second) << metric.name;
+}
+
+TEST(MetricTable, ATruthOnlyBoundDoesNotApplyWithoutTheTruth) {
+  const Scenario scenario = scenarioOf("name: x\nbounds:\n  plane_position_error_mm: {max: 2}\n");
+  ASSERT_TRUE(findMetric("plane_position_error_mm")->needs_truth);
+  EXPECT_TRUE(boundViolations(metricsOf(aDrawnResult(), scenario, false), scenario).empty());
+  const Scenario coverage = scenarioOf("name: x\nbounds:\n  coverage: {min: 0.5}\n");
+  nlohmann::json metrics = metricsOf(aDrawnResult(), coverage, false);
+  metrics.erase("coverage");
+  ASSERT_EQ(boundViolations(metrics, coverage).size(), 1u);
+  EXPECT_EQ(boundViolations(metrics, coverage)[0], "coverage is not available");
+}
+
+TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
+  std::vector<std::string> names;
+  for (const MetricInfo* metric : comparedMetrics()) names.push_back(metric->name);
+  EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
+                                             "coverage", "spurious_ink", "pen_force_in_band_fraction",
+                                             "max_pen_force_n", "drawing_time_s"}));
+}
+
+}  // namespace
+}  // namespace baxter
