@@ -1,12 +1,15 @@
 // The report's figures: the one table of metrics against what metrics.json
-// holds.
+// holds, and the pen force band each controller is judged against.
 #include <gtest/gtest.h>
 
 #include <set>
 
+#include "control/force_band.h"
+#include "model/model_files.h"
 #include "report/drawing_report.h"
 #include "report/metric_table.h"
 #include "scenario/scenario.h"
+#include "session/drawing_run.h"
 
 namespace baxter {
 namespace {
@@ -84,6 +87,65 @@ TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
   EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
                                              "coverage", "spurious_ink", "pen_force_in_band_fraction",
                                              "max_pen_force_n", "drawing_time_s"}));
+}
+
+TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {
+  ControllerConfig config;
+  config.type = ControllerType::kVelocity;
+  config.velocity.contact_force_min = 2.0;
+  config.velocity.contact_force_max = 6.0;
+  ForceBand band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 2.0);
+  EXPECT_DOUBLE_EQ(band.max, 6.0);
+  EXPECT_TRUE(band.set_by_controller);
+
+  EXPECT_DOUBLE_EQ(penForceTolerance(), 0.75);
+  config.type = ControllerType::kImpedance;
+  config.impedance.contact_force = 4.0;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 3.25);
+  EXPECT_DOUBLE_EQ(band.max, 4.75);
+  EXPECT_TRUE(band.set_by_controller);
+
+  config.type = ControllerType::kJointTorque;
+  config.joint_torque.pen_push_force = 6.0;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 5.25);
+  EXPECT_DOUBLE_EQ(band.max, 6.75);
+
+  // No force regulation: the velocity controller's default band, flagged.
+  config.type = ControllerType::kPosition;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 3.5);
+  EXPECT_DOUBLE_EQ(band.max, 5.0);
+  EXPECT_FALSE(band.set_by_controller);
+}
+
+TEST(ForceBand, TheMetricsJudgeAnImpedanceRunAroundItsSetPoint) {
+  // 3.3, 4.0, 4.9 N: two of three in the velocity band [3.5, 5], one in
+  // the band of an impedance set-point of 3 N, [2.25, 3.75].
+  const Scenario velocity = scenarioOf("name: v\ncontroller: {type: velocity}\n");
+  const Scenario impedance =
+      scenarioOf("name: i\ncontroller: {type: impedance, impedance: {contact_force: 3}}\n");
+  const nlohmann::json v = metricsOf(aDrawnResult(), velocity);
+  const nlohmann::json i = metricsOf(aDrawnResult(), impedance);
+  EXPECT_EQ(v["pen_force_band_n"], nlohmann::json({3.5, 5.0}));
+  EXPECT_NEAR(v["pen_force_in_band_fraction"].get<double>(), 2.0 / 3, 1e-12);
+  EXPECT_EQ(i["pen_force_band_n"], nlohmann::json({2.25, 3.75}));
+  EXPECT_NEAR(i["pen_force_in_band_fraction"].get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_TRUE(i["pen_force_band_set_by_controller"].get<bool>());
+}
+
+TEST(ForceBand, TheSessionKeepsItsContactDetectionWhateverTheController) {
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  for (const char* type : {"velocity", "impedance", "torque", "position"}) {
+    const Scenario s = scenarioOf(std::string("name: x\ncontroller:\n  type: ") + type +
+                                  "\n  velocity: {contact_force_min: 3.0}\n");
+    const SessionConfig config = sessionConfig(s, poses);
+    EXPECT_DOUBLE_EQ(config.contact_detection_force, 1.5) << type;
+    EXPECT_DOUBLE_EQ(config.pen_force_band.min, penForceBand(s.controller).min) << type;
+    EXPECT_DOUBLE_EQ(config.pen_force_band.max, penForceBand(s.controller).max) << type;
+  }
 }
 
 }  // namespace

@@ -188,6 +188,7 @@ PlayOutcome playGame(const PlayOptions& options) {
       context.have_truth = d.have_truth;
       context.true_rMo = d.true_rMo;
       context.wall_time_s = d.wall_time_s;
+      context.pen_force_band = config.session.pen_force_band;
       nlohmann::json m = drawingMetrics(d.result, context);
       m.erase("versions");
       m["name"] = d.name;

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/force_band.h"
+
 namespace baxter {
 
 const char* playerName(Player player) { return player == Player::kRobot ? "robot" : "person"; }
@@ -78,8 +80,8 @@ GameSetup defaultGameSetup(const SceneConfig& scene, const BothArms& initial_pos
   GameConfig& config = setup.game;
   config.session.initial_pose = initial_pose;
   config.session.sheet = scene.sheet;
-  config.session.contact_force_min = setup.controller.velocity.contact_force_min;
-  config.session.contact_force_max = setup.controller.velocity.contact_force_max;
+  config.session.pen_force_band = penForceBand(setup.controller);
+  config.session.contact_detection_force = setup.controller.velocity.contact_force_min / 2;
   config.move_pictures = config.session.sheet_estimation;
   for (StrokePlanConfig* planning : {&config.board_planning, &config.mark_planning}) {
     planning->sheet = scene.sheet;

@@ -28,7 +28,7 @@ double finiteOrNan(double v) { return std::isfinite(v) ? v : std::nan(""); }
 
 // The fraction of each stroke's time, from its first contact to its end,
 // with the pen force inside the band.
-double forceInBandFraction(const std::vector<SessionTick>& log, double low, double high, bool truth) {
+double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand& band, bool truth) {
   int inside = 0, counted = 0, stroke = -2;
   bool touched = false;
   for (const SessionTick& tick : log) {
@@ -44,7 +44,7 @@ double forceInBandFraction(const std::vector<SessionTick>& log, double low, doub
     if (!touched && force <= 0.0) continue;
     touched = true;
     ++counted;
-    if (force >= low && force <= high) ++inside;
+    if (band.contains(force)) ++inside;
   }
   return counted ? static_cast<double>(inside) / counted : 0.0;
 }
@@ -80,11 +80,12 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
     const double cosine = std::min(1.0, std::abs(estimate.linear().col(2).dot(truth.linear().col(2))));
     m["plane_normal_error_deg"] = std::acos(cosine) * 180 / M_PI;
   }
-  const SessionConfig defaults;
-  const double low = context.scenario ? context.scenario->controller.velocity.contact_force_min : 3.5;
-  const double high = context.scenario ? context.scenario->controller.velocity.contact_force_max : 5.0;
-  m["pen_force_band_n"] = {low, high};
-  m["pen_force_in_band_fraction"] = forceInBandFraction(result.log, low, high, context.have_truth);
+  // Each controller's runs are judged around the force it presses with.
+  const ForceBand band =
+      context.scenario ? penForceBand(context.scenario->controller) : context.pen_force_band;
+  m["pen_force_band_n"] = {band.min, band.max};
+  m["pen_force_band_set_by_controller"] = band.set_by_controller;
+  m["pen_force_in_band_fraction"] = forceInBandFraction(result.log, band, context.have_truth);
   double max_force = 0, max_torque = 0, max_effort = 0;
   for (const SessionTick& tick : result.log) {
     max_force = std::max(max_force, context.have_truth ? tick.true_force : tick.normal_force);

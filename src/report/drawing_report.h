@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "control/force_band.h"
 #include "scenario/scenario.h"
 #include "session/drawing_session.h"
 
@@ -24,6 +25,9 @@ struct RunContext {
   // Ground truth, when the backend is the twin.
   bool have_truth = false;
   Eigen::Isometry3d true_rMo = Eigen::Isometry3d::Identity();
+  // The band the pen force is judged against when there is no scenario (a
+  // game's drawings); with a scenario, penForceBand of its controller.
+  ForceBand pen_force_band;
 };
 
 // Text made safe inside HTML, in text and in quoted attributes.

@@ -106,6 +106,9 @@ std::vector<MetricInfo> buildTable() {
       // The pen force (the twin's true force, the estimate on the robot).
       Row("pen_force_band_n", "N",
           "[min, max], the band the pen force is judged against (the controller's own)"),
+      Row("pen_force_band_set_by_controller", "",
+          "false when the controller sets no force (position) and the velocity controller's default band "
+          "stands in"),
       Row("pen_force_in_band_fraction", "",
           "fraction of each stroke's time, from its first contact to its end, with the pen force in the band")
           .higher()

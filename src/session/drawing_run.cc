@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "control/controller_factory.h"
+#include "control/force_band.h"
 #include "planning/stroke_files.h"
 
 namespace baxter {
@@ -58,8 +59,10 @@ SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
   SessionConfig config;
   config.initial_pose = poses.get(scenario.twin.initial_pose);
   config.sheet = scenario.twin.scene.sheet;
-  config.contact_force_min = scenario.controller.velocity.contact_force_min;
-  config.contact_force_max = scenario.controller.velocity.contact_force_max;
+  config.pen_force_band = penForceBand(scenario.controller);
+  // Half the velocity band's lower edge, whichever controller runs: the
+  // contact flag of the log as it has always been.
+  config.contact_detection_force = scenario.controller.velocity.contact_force_min / 2;
   return config;
 }
 

@@ -192,7 +192,7 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
       tick.drawing = sample.drawing;
       tick.stroke = sample.stroke;
       tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
-      tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_force_min / 2;
+      tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_detection_force;
       result.log.push_back(tick);
       if (progress && i % report_every == 0) {
         progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});

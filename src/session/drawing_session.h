@@ -12,6 +12,7 @@
 #include "backend/robot_backend.h"
 #include "backend/simulation_truth.h"
 #include "control/drawing_controller.h"
+#include "control/force_band.h"
 #include "evaluation/drawing_evaluation.h"
 #include "model/joint_poses.h"
 #include "model/robot_model.h"
@@ -29,9 +30,11 @@ struct SessionConfig {
   int ink_threshold = 150;               // grey level below which the front view is ink
   double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
   double settle_time = 0.5;              // s, held after each move
-  double contact_force_min = 3.5;        // N, the band the force is judged against
-  double contact_force_max = 5.0;        // N
-  double reach_tolerance = 0.001;        // m, an IK solution must come this close
+  ForceBand pen_force_band;              // the band the pen force is judged against (penForceBand)
+  // N: without the simulation's truth, the pen counts as touching while the
+  // controller's force estimate is above this.
+  double contact_detection_force = 1.75;
+  double reach_tolerance = 0.001;  // m, an IK solution must come this close
 };
 
 // One control tick as the logs keep it.
