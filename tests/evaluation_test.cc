@@ -120,7 +120,7 @@ TEST(Evaluation, TheCameraPictureOfAPaintedShapeMatchesItsPath) {
   twin.scene().paperChanged();
   const SheetEstimate estimate = estimateSheetPose(
       twin, twin.scene().robot().armChain("base", "left_hand_camera"), twin.config().scene.sheet);
-  const FrontView view;
+  const FrontView view = frontViewOf(twin.config().scene.sheet);
   const cv::Mat front = warpToFrontView(estimate.last_frame.image, estimate.dot_pixels, view);
   cv::imwrite(::testing::TempDir() + "/evaluation_front_view.png", front);
   const DrawingImage drawn = drawnImage(front, view);

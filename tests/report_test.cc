@@ -1,10 +1,14 @@
 // The report's figures: the one table of metrics against what metrics.json
-// holds, and the pen force band each controller is judged against.
+// holds, the pen force band each controller is judged against, and the
+// front view that follows the sheet's dots.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <set>
 
 #include "control/force_band.h"
+#include "evaluation/drawing_evaluation.h"
 #include "model/model_files.h"
 #include "report/drawing_report.h"
 #include "report/metric_table.h"
@@ -145,6 +149,64 @@ TEST(ForceBand, TheSessionKeepsItsContactDetectionWhateverTheController) {
     EXPECT_DOUBLE_EQ(config.contact_detection_force, 1.5) << type;
     EXPECT_DOUBLE_EQ(config.pen_force_band.min, penForceBand(s.controller).min) << type;
     EXPECT_DOUBLE_EQ(config.pen_force_band.max, penForceBand(s.controller).max) << type;
+  }
+}
+
+TEST(FrontViewOfTheSheet, OtherDotSpacingGivesAFrontViewOfThatSize) {
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  const Scenario s = scenarioOf("name: x\nscene:\n  sheet: {dot_spacing_mm: [300, 200]}\n");
+  const SessionConfig config = sessionConfig(s, poses);
+  EXPECT_DOUBLE_EQ(config.front_view.zone_width, 0.300);
+  EXPECT_DOUBLE_EQ(config.front_view.zone_height, 0.200);
+  EXPECT_EQ(config.front_view.size(), cv::Size(601, 401));  // 2 px/mm, both edges included
+  const SessionConfig defaults = sessionConfig(scenarioOf("name: x\n"), poses);
+  EXPECT_EQ(defaults.front_view.size(), cv::Size(761, 501));
+  EXPECT_EQ(defaults.front_view.size(), FrontView().size());
+}
+
+// A camera picture of a sheet seen square on at 3 px/mm: a 100 mm circle
+// drawn 2 mm wide at the zone's centre, the dots at spacing apart.
+struct SquareOnPicture {
+  cv::Mat image;
+  std::array<Eigen::Vector2d, 4> dots;
+};
+SquareOnPicture squareOnPicture(const Eigen::Vector2d& spacing) {
+  constexpr double kPxPerM = 3000;
+  const Eigen::Vector2d centre(700, 500);
+  SquareOnPicture p;
+  p.image = cv::Mat(1000, 1400, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::circle(p.image, cv::Point(700, 500), static_cast<int>(0.05 * kPxPerM), cv::Scalar(0, 0, 0),
+             static_cast<int>(0.002 * kPxPerM), cv::LINE_AA);
+  const Eigen::Vector2d half = spacing / 2 * kPxPerM;
+  p.dots = {centre + Eigen::Vector2d(-half.x(), -half.y()), centre + Eigen::Vector2d(half.x(), -half.y()),
+            centre + Eigen::Vector2d(half.x(), half.y()), centre + Eigen::Vector2d(-half.x(), half.y())};
+  return p;
+}
+
+TEST(FrontViewOfTheSheet, TheMetricsOfAKnownDrawingScaleWithTheSheet) {
+  SheetPolylines expected(1);
+  for (double a = 0; a <= 2 * M_PI + 1e-9; a += 0.005)
+    expected[0].emplace_back(0.05 * std::cos(a), 0.05 * std::sin(a));
+  for (const Eigen::Vector2d& spacing : {Eigen::Vector2d(0.380, 0.250), Eigen::Vector2d(0.300, 0.200)}) {
+    SheetConfig sheet;
+    sheet.dot_spacing_x = spacing.x();
+    sheet.dot_spacing_y = spacing.y();
+    const FrontView view = frontViewOf(sheet);
+    const SquareOnPicture picture = squareOnPicture(spacing);
+    const DrawingImage drawn = drawnImage(warpToFrontView(picture.image, picture.dots, view), view);
+    const DrawingComparison c = compareDrawings(pathImage(expected, view), drawn, view);
+    EXPECT_LT(c.chamfer_mm, 0.5) << spacing.transpose();
+    EXPECT_GT(c.coverage, 0.99) << spacing.transpose();
+    EXPECT_LT(c.spurious_ink, 0.01) << spacing.transpose();
+    if (spacing.x() != 0.380) {
+      // The fixed zone of the default sheet stretches this sheet's drawing
+      // by 380/300: a 100 mm circle judged as one of 127 mm.
+      const FrontView fixed;
+      const DrawingImage stretched = drawnImage(warpToFrontView(picture.image, picture.dots, fixed), fixed);
+      const DrawingComparison wrong = compareDrawings(pathImage(expected, fixed), stretched, fixed);
+      EXPECT_GT(wrong.chamfer_mm, 5.0);
+      EXPECT_LT(wrong.coverage, 0.2);
+    }
   }
 }
 

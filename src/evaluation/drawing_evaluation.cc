@@ -13,6 +13,13 @@ cv::Size FrontView::size() const {
           static_cast<int>(std::lround(zone_height * 1000 * px_per_mm)) + 1};
 }
 
+FrontView frontViewOf(const SheetConfig& sheet) {
+  FrontView view;
+  view.zone_width = sheet.dot_spacing_x;
+  view.zone_height = sheet.dot_spacing_y;
+  return view;
+}
+
 cv::Point2d FrontView::pixel(const Eigen::Vector2d& p) const {
   return {(p.x() + zone_width / 2) * 1000 * px_per_mm, (p.y() + zone_height / 2) * 1000 * px_per_mm};
 }

@@ -10,20 +10,27 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "model/scene_config.h"
+
 namespace baxter {
 
 // The front view: the drawing zone between the four dot centres, seen
 // square on, at a fixed scale. Pixel (0, 0) is the upper-left dot's centre.
+// The zone is the sheet's (frontViewOf); by default the default sheet's.
 struct FrontView {
   double px_per_mm = 2.0;
-  double zone_width = 0.380;   // m, between the dot centres along sheet x
-  double zone_height = 0.250;  // m, along sheet y
-  double dot_blank_mm = 11.0;  // half side of the square blanked over each dot
+  double zone_width = SheetConfig().dot_spacing_x;   // m, between the dot centres along sheet x
+  double zone_height = SheetConfig().dot_spacing_y;  // m, along sheet y
+  double dot_blank_mm = 11.0;                        // half side of the square blanked over each dot
 
   cv::Size size() const;
   // The front-view pixel of a sheet point (m, sheet frame).
   cv::Point2d pixel(const Eigen::Vector2d& sheet_point) const;
 };
+
+// The front view of a sheet's drawing zone (between its dot centres), at
+// the default scale.
+FrontView frontViewOf(const SheetConfig& sheet);
 
 // A pen path on the sheet: sheet-frame points (m), one polyline per stroke.
 using SheetPolylines = std::vector<std::vector<Eigen::Vector2d>>;

@@ -80,6 +80,7 @@ GameSetup defaultGameSetup(const SceneConfig& scene, const BothArms& initial_pos
   GameConfig& config = setup.game;
   config.session.initial_pose = initial_pose;
   config.session.sheet = scene.sheet;
+  config.session.front_view = frontViewOf(scene.sheet);
   config.session.pen_force_band = penForceBand(setup.controller);
   config.session.contact_detection_force = setup.controller.velocity.contact_force_min / 2;
   config.move_pictures = config.session.sheet_estimation;

@@ -59,6 +59,7 @@ SessionConfig sessionConfig(const Scenario& scenario, const JointPoses& poses) {
   SessionConfig config;
   config.initial_pose = poses.get(scenario.twin.initial_pose);
   config.sheet = scenario.twin.scene.sheet;
+  config.front_view = frontViewOf(config.sheet);
   config.pen_force_band = penForceBand(scenario.controller);
   // Half the velocity band's lower edge, whichever controller runs: the
   // contact flag of the log as it has always been.

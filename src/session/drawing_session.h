@@ -25,7 +25,7 @@ struct SessionConfig {
   BothArms initial_pose;  // where the arms start and end (drawing_ready)
   SheetConfig sheet;      // the sheet's layout (dots) as the robot knows it
   SheetEstimationConfig sheet_estimation;
-  FrontView front_view;
+  FrontView front_view;                  // the sheet's drawing zone (frontViewOf)
   double expected_stroke_width = 0.002;  // m, of the expected and planned pictures
   int ink_threshold = 150;               // grey level below which the front view is ink
   double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
