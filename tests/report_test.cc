@@ -1,10 +1,13 @@
 // The report's figures: the one table of metrics against what metrics.json
 // holds, the pen force band each controller is judged against, and the
-// front view that follows the sheet's dots.
+// front view that follows the sheet's dots, the log's columns and the
+// plots' column numbers taken from them.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <regex>
 #include <set>
 
 #include "control/force_band.h"
@@ -12,6 +15,8 @@
 #include "model/model_files.h"
 #include "report/drawing_report.h"
 #include "report/metric_table.h"
+#include "report/plot_script.h"
+#include "report/run_log.h"
 #include "scenario/scenario.h"
 #include "session/drawing_run.h"
 
@@ -208,6 +213,60 @@ TEST(FrontViewOfTheSheet, TheMetricsOfAKnownDrawingScaleWithTheSheet) {
       EXPECT_LT(wrong.coverage, 0.2);
     }
   }
+}
+
+TEST(RunLog, TheColumnsAreTheLogsOwnInItsOrder) {
+  std::string header;
+  for (const LogColumn& column : logColumns()) header += (header.empty() ? "" : ",") + column.name;
+  std::string expected = "time_s";
+  for (const char* group : {"q", "q_des", "dq", "effort", "torque"}) {
+    for (int i = 0; i < kArmJoints; ++i) expected += "," + std::string(group) + std::to_string(i);
+  }
+  expected +=
+      ",pen_x,pen_y,pen_z,ref_x,ref_y,ref_z,pen_height_m,force_x,force_y,force_z,normal_force_n,true_force_n,"
+      "height_offset_m,contact,drawing,stroke";
+  EXPECT_EQ(header, expected);
+  EXPECT_EQ(logColumnNumber("time_s"), 1);
+  EXPECT_EQ(logColumnNumber("q0"), 2);
+  EXPECT_EQ(logColumnNumber("q_des0"), 9);
+  EXPECT_EQ(logColumnNumber("torque0"), 30);
+  EXPECT_THROW(logColumnNumber("no_such_column"), std::logic_error);
+}
+
+TEST(RunLog, ARowIsWrittenAsBefore) {
+  SessionTick tick;
+  tick.time = 1.23456;
+  tick.q[0] = 0.5;
+  tick.pen_position = Eigen::Vector3d(0.1, 0.2, 0.3);
+  tick.normal_force = 4.25;
+  tick.contact = true;
+  tick.drawing = true;
+  tick.stroke = 3;
+  const std::string path = ::testing::TempDir() + "/report_log.csv";
+  writeLogCsv(path, {tick}, Eigen::Isometry3d::Identity());
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::string expected = "1.2346,0.5";
+  for (int i = 1; i < 5 * kArmJoints; ++i) expected += ",0";
+  expected += ",0.1,0.2,0.3,0,0,0,-0.3,0,0,0,4.25,0,0,1,1,3";
+  EXPECT_EQ(row, expected);
+}
+
+TEST(PlotScript, ItsColumnsAreTheLogs) {
+  const std::string script = plotScript(ForceBand());
+  EXPECT_NE(script.find("using 1:(column(2+i)) with lines lw 1.5 title 'measured'"), std::string::npos);
+  EXPECT_NE(script.find("using 1:(column(9+i)) with lines dt 2"), std::string::npos);
+  EXPECT_NE(script.find("using 1:(column(30+i)) with lines title word(names, i+1)"), std::string::npos);
+  EXPECT_NE(script.find("rect from graph 0, first 3.5 to graph 1, first 5 "), std::string::npos);
+  // Every column named in the script is one of the log's.
+  const std::regex named("using 1:'([a-z_]+)'");
+  int names = 0;
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), named); it != std::sregex_iterator();
+       ++it, ++names)
+    EXPECT_NO_THROW(logColumnNumber((*it)[1].str())) << (*it)[1].str();
+  EXPECT_EQ(names, 6);
 }
 
 }  // namespace
