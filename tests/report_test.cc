@@ -13,6 +13,7 @@
 #include "control/force_band.h"
 #include "evaluation/drawing_evaluation.h"
 #include "model/model_files.h"
+#include "report/compare_statistics.h"
 #include "report/drawing_report.h"
 #include "report/metric_table.h"
 #include "report/plot_script.h"
@@ -267,6 +268,26 @@ TEST(PlotScript, ItsColumnsAreTheLogs) {
        ++it, ++names)
     EXPECT_NO_THROW(logColumnNumber((*it)[1].str())) << (*it)[1].str();
   EXPECT_EQ(names, 6);
+}
+
+TEST(CompareStatistics, MeanStdAndTheThesisValues) {
+  Statistic s;
+  for (double v : {1.0, 2.0, 3.0, std::nan("")}) s.add(v);
+  EXPECT_EQ(s.values.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.mean(), 2.0);
+  EXPECT_DOUBLE_EQ(s.stddev(), 1.0);
+  EXPECT_EQ(s.text(), "2.00 ± 1.00");
+  EXPECT_EQ(Statistic().text(), "n/a");
+  ScenarioStatistics runs;
+  runs.addRun({{"chamfer_mm", 1.5}, {"coverage", nullptr}, {"sheet_residual_px", 0.1}});
+  EXPECT_EQ(runs["chamfer_mm"].values.size(), 1u);
+  EXPECT_TRUE(runs["coverage"].values.empty());
+  EXPECT_TRUE(runs["sheet_residual_px"].values.empty());  // not a compared metric
+  EXPECT_EQ(drawingOf("circle_fast_velocity", "velocity"), "circle_fast");
+  EXPECT_EQ(drawingOf("velocity", "velocity"), "velocity");
+  EXPECT_EQ(thesisMatchValues("circle_slow", "velocity").expected_planned, "0.98 ± 0.56");
+  EXPECT_EQ(thesisMatchValues("smiley", "torque").expected_drawn, "5.49");
+  EXPECT_EQ(thesisMatchValues("smiley", "impedance").expected_drawn, "");
 }
 
 }  // namespace

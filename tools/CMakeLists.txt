@@ -8,7 +8,7 @@ endif()
 # which backends were built (backends.cc), shared by baxter-draw and the
 # bench. baxter-draw is built in every configuration: with neither backend
 # it still plans strokes and says which backend a command would need.
-add_library(baxter_commands STATIC backends.cc draw_run.cc draw_play.cc)
+add_library(baxter_commands STATIC backends.cc draw_run.cc compare_pool.cc compare_output.cc draw_play.cc)
 target_include_directories(baxter_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(baxter_commands PUBLIC baxter_core)
 if(BAXTER_WITH_MUJOCO)
