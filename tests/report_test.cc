@@ -117,6 +117,11 @@ TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {
   EXPECT_DOUBLE_EQ(band.max, 4.75);
   EXPECT_TRUE(band.set_by_controller);
 
+  config.impedance.contact_force = 0.6;  // below the tolerance: the band starts at no force
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 0.0);
+  EXPECT_DOUBLE_EQ(band.max, 1.35);
+
   config.type = ControllerType::kJointTorque;
   config.joint_torque.pen_push_force = 6.0;
   band = penForceBand(config);

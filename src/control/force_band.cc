@@ -1,5 +1,7 @@
 #include "control/force_band.h"
 
+#include <algorithm>
+
 namespace baxter {
 
 namespace {
@@ -8,7 +10,11 @@ namespace {
 // not a scenario's gains for a controller that may not be the one running.
 ForceBand defaultBand() { return ForceBand(); }
 
-ForceBand around(double force) { return {force - penForceTolerance(), force + penForceTolerance(), true}; }
+// A band never reaches below no force: a set-point under the tolerance
+// gives [0, set-point + tolerance].
+ForceBand around(double force) {
+  return {std::max(0.0, force - penForceTolerance()), force + penForceTolerance(), true};
+}
 
 }  // namespace
 

@@ -27,7 +27,8 @@ double penForceTolerance();
 
 // The band a controller's runs are judged against:
 // - velocity: its own [contact_force_min, contact_force_max] (Algorithm 4);
-// - impedance: its set-point contact_force ± penForceTolerance();
+// - impedance: its set-point contact_force ± penForceTolerance() (never
+//   below 0 N);
 // - torque: its pen_push_force ± penForceTolerance() (a feed-forward push,
 //   not a regulated force, but the one the controller asks for);
 // - position: no force is regulated, so the velocity controller's default

@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "control/controller_factory.h"
-#include "control/force_band.h"
 #include "planning/stroke_files.h"
 
 namespace baxter {
