@@ -4,27 +4,13 @@
 #include <stdexcept>
 
 #include "io/text_file.h"
+#include "report/metric_table.h"
 #include "scenario/yaml_fields.h"
 
 namespace baxter {
 
-const std::vector<std::string>& boundableMetrics() {
-  static const std::vector<std::string> names = {"match_expected_planned",
-                                                 "match_expected_drawn",
-                                                 "chamfer_mm",
-                                                 "p95_distance_mm",
-                                                 "coverage",
-                                                 "spurious_ink",
-                                                 "planned_chamfer_mm",
-                                                 "planned_coverage",
-                                                 "plane_position_error_mm",
-                                                 "plane_normal_error_deg",
-                                                 "pen_force_in_band_fraction",
-                                                 "max_pen_force_n",
-                                                 "max_joint_torque_nm",
-                                                 "drawing_time_s"};
-  return names;
-}
+// The one table of metrics says which may be bounded.
+const std::vector<std::string>& boundableMetrics() { return boundableMetricNames(); }
 
 namespace {
 

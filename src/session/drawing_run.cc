@@ -77,8 +77,11 @@ SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses) 
   SessionConfig config;
   config.initial_pose = poses.get(setup.initial_pose);
   config.sheet = setup.sheet;
-  config.contact_force_min = setup.controller.velocity.contact_force_min;
-  config.contact_force_max = setup.controller.velocity.contact_force_max;
+  config.front_view = frontViewOf(config.sheet);
+  config.pen_force_band = penForceBand(setup.controller);
+  // Half the velocity band's lower edge, whichever controller runs: the
+  // contact flag of the log as it has always been.
+  config.contact_detection_force = setup.controller.velocity.contact_force_min / 2;
   return config;
 }
 

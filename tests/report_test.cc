@@ -1,0 +1,299 @@
+// The report's figures: the one table of metrics against what metrics.json
+// holds, the pen force band each controller is judged against, and the
+// front view that follows the sheet's dots, the log's columns and the
+// plots' column numbers taken from them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+#include <set>
+
+#include "control/force_band.h"
+#include "evaluation/drawing_evaluation.h"
+#include "model/model_files.h"
+#include "report/compare_statistics.h"
+#include "report/drawing_report.h"
+#include "report/metric_table.h"
+#include "report/plot_script.h"
+#include "report/run_log.h"
+#include "scenario/scenario.h"
+#include "session/drawing_run.h"
+
+namespace baxter {
+namespace {
+
+Scenario scenarioOf(const std::string& yaml) { return loadScenarioText(yaml, "test_scenario", "."); }
+
+// A session result with every part the metrics read: a log of a drawing
+// whose true force steps through 3.3, 4.0 and 4.9 N, and a final picture.
+SessionResult aDrawnResult() {
+  SessionResult result;
+  result.completed = true;
+  result.camera_after.image = cv::Mat(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (double force : {3.3, 4.0, 4.9}) {
+    SessionTick tick;
+    tick.drawing = true;
+    tick.stroke = 0;
+    tick.true_force = tick.normal_force = force;
+    result.log.push_back(tick);
+  }
+  return result;
+}
+
+nlohmann::json metricsOf(const SessionResult& result, const Scenario& scenario, bool truth = true) {
+  RunContext context;
+  context.scenario = &scenario;
+  context.have_truth = truth;
+  return drawingMetrics(result, context);
+}
+
+TEST(MetricTable, EveryKeyTheMetricsWriteIsInTheTable) {
+  const Scenario scenario = scenarioOf("name: x\n");
+  SessionResult stopped = aDrawnResult();
+  stopped.completed = false;
+  stopped.stop_reason = "a test";
+  stopped.camera_after.image = cv::Mat();
+  for (const SessionResult& result : {aDrawnResult(), stopped}) {
+    for (bool truth : {true, false}) {
+      const nlohmann::json metrics = metricsOf(result, scenario, truth);
+      for (const auto& item : metrics.items())
+        EXPECT_NE(findMetric(item.key()), nullptr) << item.key() << " is not in the metric table";
+    }
+  }
+}
+
+TEST(MetricTable, EveryBoundableMetricIsWritten) {
+  const Scenario scenario = scenarioOf("name: x\n");
+  const nlohmann::json metrics = metricsOf(aDrawnResult(), scenario);
+  for (const std::string& name : boundableMetricNames()) {
+    EXPECT_TRUE(metrics.contains(name)) << name << " may be bounded but is never written";
+    EXPECT_TRUE(metrics[name].is_number()) << name;
+  }
+}
+
+TEST(MetricTable, TheScenarioBoundsWhatTheTableMarksBoundable) {
+  EXPECT_EQ(boundableMetrics(), boundableMetricNames());
+  EXPECT_EQ(boundableMetricNames().front(), "match_expected_planned");
+  std::set<std::string> names;
+  for (const MetricInfo& metric : metricTable()) EXPECT_TRUE(names.insert(metric.name).second) << metric.name;
+}
+
+TEST(MetricTable, ATruthOnlyBoundDoesNotApplyWithoutTheTruth) {
+  const Scenario scenario = scenarioOf("name: x\nbounds:\n  plane_position_error_mm: {max: 2}\n");
+  ASSERT_TRUE(findMetric("plane_position_error_mm")->needs_truth);
+  EXPECT_TRUE(boundViolations(metricsOf(aDrawnResult(), scenario, false), scenario).empty());
+  const Scenario coverage = scenarioOf("name: x\nbounds:\n  coverage: {min: 0.5}\n");
+  nlohmann::json metrics = metricsOf(aDrawnResult(), coverage, false);
+  metrics.erase("coverage");
+  ASSERT_EQ(boundViolations(metrics, coverage).size(), 1u);
+  EXPECT_EQ(boundViolations(metrics, coverage)[0], "coverage is not available");
+}
+
+TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
+  std::vector<std::string> names;
+  for (const MetricInfo* metric : comparedMetrics()) names.push_back(metric->name);
+  EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
+                                             "coverage", "spurious_ink", "pen_force_in_band_fraction",
+                                             "max_pen_force_n", "drawing_time_s"}));
+}
+
+TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {
+  ControllerConfig config;
+  config.type = ControllerType::kVelocity;
+  config.velocity.contact_force_min = 2.0;
+  config.velocity.contact_force_max = 6.0;
+  ForceBand band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 2.0);
+  EXPECT_DOUBLE_EQ(band.max, 6.0);
+  EXPECT_TRUE(band.set_by_controller);
+
+  EXPECT_DOUBLE_EQ(penForceTolerance(), 0.75);
+  config.type = ControllerType::kImpedance;
+  config.impedance.contact_force = 4.0;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 3.25);
+  EXPECT_DOUBLE_EQ(band.max, 4.75);
+  EXPECT_TRUE(band.set_by_controller);
+
+  config.impedance.contact_force = 0.6;  // below the tolerance: the band starts at no force
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 0.0);
+  EXPECT_DOUBLE_EQ(band.max, 1.35);
+
+  config.type = ControllerType::kJointTorque;
+  config.joint_torque.pen_push_force = 6.0;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 5.25);
+  EXPECT_DOUBLE_EQ(band.max, 6.75);
+
+  // No force regulation: the velocity controller's default band, flagged.
+  config.type = ControllerType::kPosition;
+  band = penForceBand(config);
+  EXPECT_DOUBLE_EQ(band.min, 3.5);
+  EXPECT_DOUBLE_EQ(band.max, 5.0);
+  EXPECT_FALSE(band.set_by_controller);
+}
+
+TEST(ForceBand, TheMetricsJudgeAnImpedanceRunAroundItsSetPoint) {
+  // 3.3, 4.0, 4.9 N: two of three in the velocity band [3.5, 5], one in
+  // the band of an impedance set-point of 3 N, [2.25, 3.75].
+  const Scenario velocity = scenarioOf("name: v\ncontroller: {type: velocity}\n");
+  const Scenario impedance =
+      scenarioOf("name: i\ncontroller: {type: impedance, impedance: {contact_force: 3}}\n");
+  const nlohmann::json v = metricsOf(aDrawnResult(), velocity);
+  const nlohmann::json i = metricsOf(aDrawnResult(), impedance);
+  EXPECT_EQ(v["pen_force_band_n"], nlohmann::json({3.5, 5.0}));
+  EXPECT_NEAR(v["pen_force_in_band_fraction"].get<double>(), 2.0 / 3, 1e-12);
+  EXPECT_EQ(i["pen_force_band_n"], nlohmann::json({2.25, 3.75}));
+  EXPECT_NEAR(i["pen_force_in_band_fraction"].get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_TRUE(i["pen_force_band_set_by_controller"].get<bool>());
+}
+
+TEST(ForceBand, TheSessionKeepsItsContactDetectionWhateverTheController) {
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  for (const char* type : {"velocity", "impedance", "torque", "position"}) {
+    const Scenario s = scenarioOf(std::string("name: x\ncontroller:\n  type: ") + type +
+                                  "\n  velocity: {contact_force_min: 3.0}\n");
+    const SessionConfig config = sessionConfig(s, poses);
+    EXPECT_DOUBLE_EQ(config.contact_detection_force, 1.5) << type;
+    EXPECT_DOUBLE_EQ(config.pen_force_band.min, penForceBand(s.controller).min) << type;
+    EXPECT_DOUBLE_EQ(config.pen_force_band.max, penForceBand(s.controller).max) << type;
+  }
+}
+
+TEST(FrontViewOfTheSheet, OtherDotSpacingGivesAFrontViewOfThatSize) {
+  const JointPoses poses = JointPoses::load(defaultPosesPath());
+  const Scenario s = scenarioOf("name: x\nscene:\n  sheet: {dot_spacing_mm: [300, 200]}\n");
+  const SessionConfig config = sessionConfig(s, poses);
+  EXPECT_DOUBLE_EQ(config.front_view.zone_width, 0.300);
+  EXPECT_DOUBLE_EQ(config.front_view.zone_height, 0.200);
+  EXPECT_EQ(config.front_view.size(), cv::Size(601, 401));  // 2 px/mm, both edges included
+  const SessionConfig defaults = sessionConfig(scenarioOf("name: x\n"), poses);
+  EXPECT_EQ(defaults.front_view.size(), cv::Size(761, 501));
+  EXPECT_EQ(defaults.front_view.size(), FrontView().size());
+}
+
+// A camera picture of a sheet seen square on at 3 px/mm: a 100 mm circle
+// drawn 2 mm wide at the zone's centre, the dots at spacing apart.
+struct SquareOnPicture {
+  cv::Mat image;
+  std::array<Eigen::Vector2d, 4> dots;
+};
+SquareOnPicture squareOnPicture(const Eigen::Vector2d& spacing) {
+  constexpr double kPxPerM = 3000;
+  const Eigen::Vector2d centre(700, 500);
+  SquareOnPicture p;
+  p.image = cv::Mat(1000, 1400, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::circle(p.image, cv::Point(700, 500), static_cast<int>(0.05 * kPxPerM), cv::Scalar(0, 0, 0),
+             static_cast<int>(0.002 * kPxPerM), cv::LINE_AA);
+  const Eigen::Vector2d half = spacing / 2 * kPxPerM;
+  p.dots = {centre + Eigen::Vector2d(-half.x(), -half.y()), centre + Eigen::Vector2d(half.x(), -half.y()),
+            centre + Eigen::Vector2d(half.x(), half.y()), centre + Eigen::Vector2d(-half.x(), half.y())};
+  return p;
+}
+
+TEST(FrontViewOfTheSheet, TheMetricsOfAKnownDrawingScaleWithTheSheet) {
+  SheetPolylines expected(1);
+  for (double a = 0; a <= 2 * M_PI + 1e-9; a += 0.005)
+    expected[0].emplace_back(0.05 * std::cos(a), 0.05 * std::sin(a));
+  for (const Eigen::Vector2d& spacing : {Eigen::Vector2d(0.380, 0.250), Eigen::Vector2d(0.300, 0.200)}) {
+    SheetConfig sheet;
+    sheet.dot_spacing_x = spacing.x();
+    sheet.dot_spacing_y = spacing.y();
+    const FrontView view = frontViewOf(sheet);
+    const SquareOnPicture picture = squareOnPicture(spacing);
+    const DrawingImage drawn = drawnImage(warpToFrontView(picture.image, picture.dots, view), view);
+    const DrawingComparison c = compareDrawings(pathImage(expected, view), drawn, view);
+    EXPECT_LT(c.chamfer_mm, 0.5) << spacing.transpose();
+    EXPECT_GT(c.coverage, 0.99) << spacing.transpose();
+    EXPECT_LT(c.spurious_ink, 0.01) << spacing.transpose();
+    if (spacing.x() != 0.380) {
+      // The fixed zone of the default sheet stretches this sheet's drawing
+      // by 380/300: a 100 mm circle judged as one of 127 mm.
+      const FrontView fixed;
+      const DrawingImage stretched = drawnImage(warpToFrontView(picture.image, picture.dots, fixed), fixed);
+      const DrawingComparison wrong = compareDrawings(pathImage(expected, fixed), stretched, fixed);
+      EXPECT_GT(wrong.chamfer_mm, 5.0);
+      EXPECT_LT(wrong.coverage, 0.2);
+    }
+  }
+}
+
+TEST(RunLog, TheColumnsAreTheLogsOwnInItsOrder) {
+  std::string header;
+  for (const LogColumn& column : logColumns()) header += (header.empty() ? "" : ",") + column.name;
+  std::string expected = "time_s";
+  for (const char* group : {"q", "q_des", "dq", "effort", "torque"}) {
+    for (int i = 0; i < kArmJoints; ++i) expected += "," + std::string(group) + std::to_string(i);
+  }
+  expected +=
+      ",pen_x,pen_y,pen_z,ref_x,ref_y,ref_z,pen_height_m,force_x,force_y,force_z,normal_force_n,true_force_n,"
+      "height_offset_m,contact,drawing,stroke";
+  EXPECT_EQ(header, expected);
+  EXPECT_EQ(logColumnNumber("time_s"), 1);
+  EXPECT_EQ(logColumnNumber("q0"), 2);
+  EXPECT_EQ(logColumnNumber("q_des0"), 9);
+  EXPECT_EQ(logColumnNumber("torque0"), 30);
+  EXPECT_THROW(logColumnNumber("no_such_column"), std::logic_error);
+}
+
+TEST(RunLog, ARowIsWrittenAsBefore) {
+  SessionTick tick;
+  tick.time = 1.23456;
+  tick.q[0] = 0.5;
+  tick.pen_position = Eigen::Vector3d(0.1, 0.2, 0.3);
+  tick.normal_force = 4.25;
+  tick.contact = true;
+  tick.drawing = true;
+  tick.stroke = 3;
+  const std::string path = ::testing::TempDir() + "/report_log.csv";
+  writeLogCsv(path, {tick}, Eigen::Isometry3d::Identity());
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::string expected = "1.2346,0.5";
+  for (int i = 1; i < 5 * kArmJoints; ++i) expected += ",0";
+  expected += ",0.1,0.2,0.3,0,0,0,-0.3,0,0,0,4.25,0,0,1,1,3";
+  EXPECT_EQ(row, expected);
+}
+
+TEST(PlotScript, ItsColumnsAreTheLogs) {
+  const std::string script = plotScript(ForceBand());
+  EXPECT_NE(script.find("using 1:(column(2+i)) with lines lw 1.5 title 'measured'"), std::string::npos);
+  EXPECT_NE(script.find("using 1:(column(9+i)) with lines dt 2"), std::string::npos);
+  EXPECT_NE(script.find("using 1:(column(30+i)) with lines title word(names, i+1)"), std::string::npos);
+  EXPECT_NE(script.find("rect from graph 0, first 3.5 to graph 1, first 5 "), std::string::npos);
+  // Every column named in the script is one of the log's.
+  const std::regex named("using 1:'([a-z_]+)'");
+  int names = 0;
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), named); it != std::sregex_iterator();
+       ++it, ++names)
+    EXPECT_NO_THROW(logColumnNumber((*it)[1].str())) << (*it)[1].str();
+  EXPECT_EQ(names, 6);
+}
+
+TEST(CompareStatistics, MeanStdAndTheThesisValues) {
+  Statistic s;
+  for (double v : {1.0, 2.0, 3.0, std::nan("")}) s.add(v);
+  EXPECT_EQ(s.values.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.mean(), 2.0);
+  EXPECT_DOUBLE_EQ(s.stddev(), 1.0);
+  EXPECT_EQ(s.text(), "2.00 ± 1.00");
+  EXPECT_EQ(Statistic().text(), "n/a");
+  ScenarioStatistics runs;
+  runs.addRun({{"chamfer_mm", 1.5}, {"coverage", nullptr}, {"sheet_residual_px", 0.1}});
+  EXPECT_EQ(runs["chamfer_mm"].values.size(), 1u);
+  EXPECT_TRUE(runs["coverage"].values.empty());
+  EXPECT_TRUE(runs["sheet_residual_px"].values.empty());  // not a compared metric
+  EXPECT_EQ(drawingOf("circle_fast_velocity", "velocity"), "circle_fast");
+  EXPECT_EQ(drawingOf("velocity", "velocity"), "velocity");
+  EXPECT_EQ(thesisMatchValues("circle_slow", "velocity").expected_planned, "0.98 ± 0.56");
+  EXPECT_EQ(thesisMatchValues("smiley", "torque").expected_drawn, "5.49");
+  EXPECT_EQ(thesisMatchValues("smiley", "impedance").expected_drawn, "");
+}
+
+}  // namespace
+}  // namespace baxter
