@@ -10,11 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <new>
+#include <stdexcept>
 
 #include "io/child_process.h"
 #include "io/interrupt.h"
 #include "io/result_folder.h"
 #include "io/text_file.h"
+#include "io/time_limited.h"
 #include "report/drawing_report.h"
 
 namespace baxter {
@@ -226,6 +229,53 @@ TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {
   EXPECT_EQ(interruptExitStatus(SIGTERM), 143);
   EXPECT_EQ(interruptExitStatus(SIGINT), 130);
   clearInterruptForTests();
+}
+
+TEST_F(ReliabilityTest, TimeLimitedWorkAlwaysEnds) {
+  TimeLimits limits;
+  limits.cpu_seconds = 1;
+  limits.wall_seconds = 2;
+  // It returns, or throws: finished, and quickly.
+  const TimeLimitedOutcome returned = runTimeLimited([] {}, limits);
+  EXPECT_EQ(returned.kind, TimeLimitedOutcome::Kind::kFinished) << returned.describe();
+  EXPECT_LT(returned.wall_seconds, limits.wall_seconds);
+  EXPECT_TRUE(runTimeLimited([] { throw std::runtime_error("refused"); }, limits).finished());
+  // It computes for ever: the processor-time limit.
+  const TimeLimitedOutcome spinning = runTimeLimited(
+      [] {
+        for (volatile unsigned long i = 0;; i = i + 1) {
+        }
+      },
+      limits);
+  EXPECT_EQ(spinning.kind, TimeLimitedOutcome::Kind::kTimedOut) << spinning.describe();
+  // It waits for ever: the wall-clock limit.
+  const TimeLimitedOutcome blocked = runTimeLimited([] { pause(); }, limits);
+  EXPECT_EQ(blocked.kind, TimeLimitedOutcome::Kind::kTimedOut) << blocked.describe();
+  EXPECT_GE(blocked.wall_seconds, limits.wall_seconds);
+  EXPECT_LT(blocked.wall_seconds, limits.wall_seconds + 5);
+  // It runs out of memory, or ends the process itself.
+  EXPECT_EQ(runTimeLimited([] { throw std::bad_alloc(); }, limits).kind,
+            TimeLimitedOutcome::Kind::kOutOfMemory);
+  const TimeLimitedOutcome exited = runTimeLimited([] { _exit(3); }, limits);
+  EXPECT_EQ(exited.kind, TimeLimitedOutcome::Kind::kFailed);
+  EXPECT_EQ(exited.describe(), "exit status 3");
+  const TimeLimitedOutcome killed = runTimeLimited([] { raise(SIGKILL); }, limits);
+  EXPECT_EQ(killed.kind, TimeLimitedOutcome::Kind::kFailed);
+  EXPECT_EQ(killed.signal, SIGKILL);
+}
+
+TEST_F(ReliabilityTest, TimeLimitedWorkIsNotStoppedByAStopRequest) {
+  // The child ignores SIGINT (a terminal's Ctrl-C reaches the whole group):
+  // the caller decides what a stop means.
+  TimeLimits limits;
+  limits.wall_seconds = 10;
+  const TimeLimitedOutcome outcome = runTimeLimited(
+      [] {
+        raise(SIGINT);
+        raise(SIGTERM);
+      },
+      limits);
+  EXPECT_TRUE(outcome.finished()) << outcome.describe();
 }
 
 TEST_F(ReliabilityTest, InputsMustBeRegularFiles) {
