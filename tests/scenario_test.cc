@@ -1,10 +1,14 @@
 // Scenario files: every field checked, errors that name the file, the line,
 // the field and the value, and an effective scenario that reads back the same.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "io/yaml_text.h"
 #include "model/joint_poses.h"
 #include "model/model_files.h"
 #include "scenario/scenario.h"
@@ -216,6 +220,89 @@ TEST(Scenario, EveryScenarioOfTheProjectLoads) {
     ++count;
   }
   EXPECT_GT(count, 0);
+}
+
+// The inputs on which yaml-cpp 0.7 never returned (found by the scenario
+// fuzzer, replayed by fuzz_regressions too): each refused at once, with its
+// line.
+TEST(Scenario, TheInputsOnWhichYamlCppLoopedAreRefusedWithTheirLine) {
+  const std::filesystem::path folder =
+      std::filesystem::path(BAXTER_SOURCE_DIR) / "tests/fuzz/regressions/scenario_fuzz";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string path = entry.path().string();
+    const auto start = std::chrono::steady_clock::now();
+    const std::string error = errorOf(path);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
+    EXPECT_NE(error.find(": not valid YAML"), std::string::npos) << error;
+    EXPECT_LT(seconds, yamlParseLimits(0).cpu_seconds) << path;
+    ++count;
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(Scenario, AStrayCommaOrBracketIsNamedWhereItIs) {
+  const std::string anchored = writeScenario("anchored_comma", "&anchor, {a: 1}\n");
+  EXPECT_NE(errorOf(anchored).find(anchored + ":1: not valid YAML: ',' cannot begin a value"),
+            std::string::npos)
+      << errorOf(anchored);
+  // Within a line too, where no textual check looks (yaml-cpp 0.7's LoadAll
+  // loops on both).
+  for (const char* text : {"[a, b], c\n", "\"a\" , b\n"}) {
+    const std::string path = writeScenario("comma_within_a_line", text);
+    EXPECT_NE(errorOf(path).find(path + ":1: not valid YAML: ',' cannot begin a value"), std::string::npos)
+        << errorOf(path);
+  }
+  const std::string bracket = writeScenario("stray_bracket", "name: a\n]\n");
+  EXPECT_NE(errorOf(bracket).find(bracket + ":2: not valid YAML"), std::string::npos) << errorOf(bracket);
+}
+
+// The guard does not depend on knowing the shape: yaml-cpp's own LoadAll,
+// which never returns on a lone ',', is stopped by its time limit.
+TEST(Scenario, TheYamlGuardStopsAParserThatNeverReturns) {
+  TimeLimits limits;
+  limits.cpu_seconds = 1;
+  limits.wall_seconds = 30;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    requireYamlParseFinishes([] { YAML::LoadAll(",\n"); }, "loops.yaml", limits);
+    ADD_FAILURE() << "yaml-cpp's LoadAll returned on ','";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("loops.yaml: the YAML parser did not finish within 1 s of processor time "
+                                   "(yaml-cpp 0.7 loops on some malformed flow syntax)"),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            limits.wall_seconds);
+}
+
+// A normal scenario still loads through the guard, in milliseconds (a fork
+// of this process and a parse in the child before the parse here).
+TEST(Scenario, AScenarioLoadsThroughTheGuardInMilliseconds) {
+  const std::string path = std::string(BAXTER_SOURCE_DIR) + "/scenarios/default.yaml";
+  auto processorSeconds = [] {
+    double total = 0;
+    for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+      struct rusage usage {};
+      getrusage(who, &usage);
+      total += usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+               (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+    }
+    return total;
+  };
+  const int loads = 20;
+  const double cpu_start = processorSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < loads; ++i) ASSERT_NO_THROW(loadScenario(path));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / loads;
+  const double cpu_ms = (processorSeconds() - cpu_start) * 1e3 / loads;
+  std::printf("default.yaml: %.2f ms per load (guarded), %.2f ms of processor time\n", ms, cpu_ms);
+  EXPECT_FALSE(loadScenario(path).name.empty());
+  EXPECT_LT(ms, 1000.0);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "scenario/yaml_fields.h"
+#include "io/yaml_text.h"
 
 namespace baxter {
 

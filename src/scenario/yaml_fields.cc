@@ -1,14 +1,10 @@
 #include "scenario/yaml_fields.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
-
-#include "io/text_file.h"
 
 namespace baxter {
 
@@ -173,143 +169,6 @@ void YamlSection::finish() const {
                                ": unknown field (known here: " + known + ")");
     }
   }
-}
-
-namespace {
-
-// Deeper than any file of this project nests; also ends the walk of an
-// alias that contains itself.
-constexpr int kMaxYamlDepth = 64;
-// Aliases can make a small file a huge tree: the walk gives up past this.
-constexpr long kMaxYamlNodes = 1000000;
-
-int lineOf(const YAML::Node& node) { return node.Mark().is_null() ? 1 : node.Mark().line + 1; }
-
-std::string keyText(const YAML::Node& key) {
-  if (key.IsScalar()) return key.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << key;
-  return out.c_str();
-}
-
-// Refuses a key that a map holds twice (yaml-cpp keeps both, and lookups
-// see only the first), at any depth.
-void refuseDuplicateKeys(const YAML::Node& node, const std::string& name, const std::string& path, int depth,
-                         long& visited) {
-  if (++visited > kMaxYamlNodes) {
-    throw std::runtime_error(name + ":" + std::to_string(lineOf(node)) + ": more than " +
-                             std::to_string(kMaxYamlNodes) + " values (aliases expanded)");
-  }
-  if (depth > kMaxYamlDepth) {
-    throw std::runtime_error(name + ":" + std::to_string(lineOf(node)) + ": nested deeper than " +
-                             std::to_string(kMaxYamlDepth) + " levels");
-  }
-  if (node.IsMap()) {
-    std::map<std::string, int> seen;  // key: line (a map: a file of many keys stays fast)
-    for (const auto& entry : node) {
-      const std::string key = keyText(entry.first);
-      const std::string child = path.empty() ? key : path + "." + key;
-      const auto [earlier, first] = seen.emplace(key, lineOf(entry.first));
-      if (!first) {
-        throw std::runtime_error(name + ":" + std::to_string(lineOf(entry.first)) + ": " + child +
-                                 ": duplicate key, first at line " + std::to_string(earlier->second));
-      }
-      refuseDuplicateKeys(entry.second, name, child, depth + 1, visited);
-    }
-  } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      refuseDuplicateKeys(node[i], name, path + "[" + std::to_string(i) + "]", depth + 1, visited);
-    }
-  }
-}
-
-// The line of the "---" that starts the second document: the first one
-// after the first document's first node (the second one when the first
-// document is empty); else the line of the second document's first node.
-int secondDocumentLine(const std::string& text, const YAML::Node& first, const YAML::Node& second) {
-  const bool first_has_content = !first.IsNull() && !first.Mark().is_null();
-  int line = 1, markers = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string row = text.substr(start, end - start);
-    if (row.rfind("---", 0) == 0 && (row.size() == 3 || std::isspace(static_cast<unsigned char>(row[3])))) {
-      ++markers;
-      if (first_has_content ? line > first.Mark().line + 1 : markers == 2) return line;
-    }
-    start = end + 1;
-    ++line;
-  }
-  return lineOf(second);
-}
-
-}  // namespace
-
-namespace {
-
-// yaml-cpp 0.7 never returns (its memory grows without end) on a flow
-// entry ',' that begins a line outside any flow collection (found by the
-// scenario fuzzer): refused before the parser sees it. The line of the
-// offence, 0 if none. Quotes and comments are skipped; the depth of [ and {
-// is counted naively, which is enough for this check.
-int strayFlowEntryLine(const std::string& text) {
-  int number = 1, depth = 0;
-  bool line_start = true;
-  char quote = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++number;
-      line_start = true;
-      continue;
-    }
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == ' ' || c == '\t' || c == '\r') continue;
-    if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-      continue;
-    }
-    if (line_start && c == ',' && depth <= 0) return number;
-    line_start = false;
-    if (c == '"' || c == '\'') quote = c;
-    if (c == '[' || c == '{') ++depth;
-    if ((c == ']' || c == '}') && depth > 0) --depth;
-  }
-  return 0;
-}
-
-}  // namespace
-
-YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors) {
-  if (const int line = strayFlowEntryLine(text)) {
-    throw std::runtime_error(name_for_errors + ":" + std::to_string(line) +
-                             ": not valid YAML: a line cannot start with ',' outside [ ] or { }");
-  }
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(name_for_errors + ":" + std::to_string(std::max(e.mark.line + 1, 1)) +
-                             ": not valid YAML: " + e.msg);
-  }
-  if (documents.size() > 1) {
-    throw std::runtime_error(name_for_errors + ":" +
-                             std::to_string(secondDocumentLine(text, documents[0], documents[1])) +
-                             ": a second YAML document (after ---); a file holds one");
-  }
-  if (documents.empty() || documents[0].IsNull() || (documents[0].IsMap() && documents[0].size() == 0)) {
-    throw std::runtime_error(name_for_errors + ":1: has no fields");
-  }
-  long visited = 0;
-  refuseDuplicateKeys(documents[0], name_for_errors, "", 0, visited);
-  return documents[0];
-}
-
-YAML::Node loadYamlFile(const std::string& path, const std::string& purpose) {
-  return loadYamlText(readTextFile(path, purpose), path);
 }
 
 }  // namespace baxter

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+// loadYamlText, loadYamlFile: moved to io/, still reached through here.
+#include "io/yaml_text.h"
+
 namespace baxter {
 
 // One map of a YAML document. Each read records the field's effective value;
@@ -48,15 +51,5 @@ class YamlSection {
   YAML::Node effective_;
   std::vector<std::string> read_;
 };
-
-// Parses text holding exactly one YAML document with at least one field and
-// no key twice in any map (a file that says nothing, says it twice or says
-// two things must not quietly run something else); throws "name:line: ..."
-// with name_for_errors standing for the file.
-YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors);
-
-// loadYamlText of a regular file of bounded size (io/text_file.h); throws
-// naming the file and, for a problem in it, the line.
-YAML::Node loadYamlFile(const std::string& path, const std::string& purpose);
 
 }  // namespace baxter
