@@ -14,8 +14,5 @@ fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DBAXTER_FUZZ=ON -DBAXTER_WITH_MUJOCO=OFF -DBAXTER_WITH_ROS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build-fuzz -j"$jobs"
-# The scenario fuzzer finds hangs of yaml-cpp 0.7 within seconds
-# (tests/fuzz/known_hangs/README.md): run by hand, not here, until the YAML
-# reader guards against them.
-ctest --test-dir build-fuzz -L fuzz -E '^fuzz\.scenario_fuzz$' --output-on-failure
+ctest --test-dir build-fuzz -L fuzz --output-on-failure
 ctest --test-dir build-fuzz -LE fuzz -j"$jobs" --output-on-failure
