@@ -24,14 +24,19 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 minutes() { awk -v s="$1" 'BEGIN { printf "%.1f", s / 60 }'; }
 
 start=$(date +%s)
+# -O1 -g1: the sanitizers' usual optimisation, and line tables for their
+# reports without full debug information (less to compile and link). The
+# two real-time ROS test programs are not built: they do not run here.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
+  -DBAXTER_SOURCE_EXCLUDE='/tests/(ros_drawing|ros_twin)_test\.cc$' >/dev/null
 cmake --build "$build" -j"$jobs"
 built=$(date +%s)
 echo "sanitize.sh: build $(minutes $((built - start))) min"
 
 status=0
-ctest --test-dir "$build" -LE matrix -E '^(ros_drawing|ros_twin)\.' --output-on-failure --timeout 900 || status=$?
+ctest --test-dir "$build" -LE matrix -E '^(ros_drawing|ros_twin)\.' --output-on-failure --timeout 900 -j"$jobs" || status=$?
 done_at=$(date +%s)
 echo "sanitize.sh: build $(minutes $((built - start))) min, tests $(minutes $((done_at - built))) min"
 exit "$status"
