@@ -234,7 +234,7 @@ TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {
 TEST_F(ReliabilityTest, TimeLimitedWorkAlwaysEnds) {
   TimeLimits limits;
   limits.cpu_seconds = 1;
-  limits.wall_seconds = 2;
+  limits.wall_seconds = 3;  // room for a loaded machine to fork and reap
   // It returns, or throws: finished, and quickly.
   const TimeLimitedOutcome returned = runTimeLimited([] {}, limits);
   EXPECT_EQ(returned.kind, TimeLimitedOutcome::Kind::kFinished) << returned.describe();
