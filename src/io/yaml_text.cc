@@ -257,6 +257,12 @@ void requireYamlParseFinishes(const std::function<void()>& parse, const std::str
   }
 }
 
+namespace {
+bool parse_guard_enabled = true;
+}  // namespace
+
+void setYamlParseGuard(bool enabled) { parse_guard_enabled = enabled; }
+
 YAML::Node loadYamlText(const std::string& text, const std::string& name_for_errors) {
   if (const int line = strayFlowEntryLine(text)) {
     throw std::runtime_error(name_for_errors + ":" + std::to_string(line) +
@@ -265,15 +271,16 @@ YAML::Node loadYamlText(const std::string& text, const std::string& name_for_err
   // The guard: the same parse in a child process first, so that an input
   // that loops in a way parseOneDocument does not know ends in a refusal,
   // not a hang. Its result (the node or the error) is the parse below.
-  requireYamlParseFinishes(
-      [&] {
-        try {
-          parseOneDocument(text, name_for_errors);
-        } catch (const std::runtime_error&) {
-          // Refused: finished all the same.
-        }
-      },
-      name_for_errors, yamlParseLimits(text.size()));
+  if (parse_guard_enabled)
+    requireYamlParseFinishes(
+        [&] {
+          try {
+            parseOneDocument(text, name_for_errors);
+          } catch (const std::runtime_error&) {
+            // Refused: finished all the same.
+          }
+        },
+        name_for_errors, yamlParseLimits(text.size()));
   return parseOneDocument(text, name_for_errors);
 }
 

@@ -23,6 +23,12 @@ YAML::Node loadYamlText(const std::string& text, const std::string& name_for_err
 // naming the file and, for a problem in it, the line.
 YAML::Node loadYamlFile(const std::string& path, const std::string& purpose);
 
+// Whether loadYamlText parses in a guarded child first (the default). A
+// fuzzer turns the guard off: a crash or a hang inside yaml-cpp is then its
+// finding (libFuzzer's own timeout catches the hang) instead of a refusal,
+// and it runs a hundred times as many inputs a second.
+void setYamlParseGuard(bool enabled);
+
 // The limits of the guard for a text of that many bytes: 5 s of processor
 // time, and 1 s more for each 256 KiB (yaml-cpp reads about 1.7 MB a
 // second, and the guard's child parses the text twice); ten times as long
