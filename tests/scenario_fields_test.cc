@@ -335,7 +335,8 @@ TEST(ScenarioFields, EveryFieldChangedInAFileReachesTheScenarioAndItsEffectiveFi
   const std::string text = out.c_str();
 
   const Scenario loaded = loadScenarioText(text, "every_field.yaml", "/");
-  const auto defaults = fieldsOf(Scenario{});
+  const Scenario default_scenario;
+  const auto defaults = fieldsOf(default_scenario);
   const auto expected = fieldsOf(changed);
   const auto got = fieldsOf(loaded);
   ASSERT_EQ(got.size(), expected.size());
