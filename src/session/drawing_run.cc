@@ -1,6 +1,6 @@
 #include "session/drawing_run.h"
 
-#include <sstream>
+#include <algorithm>
 #include <stdexcept>
 
 #include "control/controller_factory.h"
