@@ -78,7 +78,7 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   // into the paper texture and, where at least half dark, into the truth
   // ink image; the sheet is a fixed body of the world, moved in place.
   cv::Size inkImageSize() const override { return ink_.size(); }
-  cv::Point2d inkPixel(const Eigen::Vector2d& sheet_point) const override;
+  cv::Point2d inkPixel(const Eigen::Vector2d& sheet_point) const override;  // SimulationTruth's too
   void addInk(const cv::Mat& mask) override;
   void moveSheetInPlane(const Eigen::Vector2d& shift, double rotation) override;
 

@@ -120,7 +120,7 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
       # these tests fail and move back to the plain list.
       add_test(NAME regression.${name}
                COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
-                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=could not be measured from the final picture"
+                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=the drawing is blank"
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
     else()
       add_test(NAME regression.${name}

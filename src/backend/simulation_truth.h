@@ -30,6 +30,8 @@ class SimulationTruth {
   // coordinates (row 0 along the sheet's top edge), inkPixelsPerMetre().
   virtual const cv::Mat& inkImage() const = 0;
   virtual double inkPixelsPerMetre() const = 0;
+  // The pixel of inkImage() that holds a sheet point (m, sheet frame).
+  virtual cv::Point2d inkPixel(const Eigen::Vector2d& sheet_point) const = 0;
   // Every contact of the pen with the paper so far.
   virtual const std::vector<ContactInterval>& contactTimeline() const = 0;
 };

@@ -34,6 +34,33 @@ double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand&
   return counted ? static_cast<double>(inside) / counted : 0.0;
 }
 
+// The break figures of one view, under prefix ("" the camera's, "truth_").
+void addBreaks(nlohmann::json& m, const std::string& prefix, const StrokeBreakSummary& b) {
+  m[prefix + "stroke_coverage"] = b.length_mm > 0 ? 1.0 - b.missing_fraction : 0.0;
+  m[prefix + "breaks"] = b.breaks;
+  m[prefix + "missing_mm"] = b.missing_mm;
+  m[prefix + "missing_fraction"] = b.missing_fraction;
+  m[prefix + "longest_break_mm"] = b.longest_break_mm;
+  m[prefix + "landing_missing_mm"] = b.landing_missing_mm;
+  m[prefix + "corner_distance_max_mm"] = b.max_corner_distance_mm;
+  m[prefix + "corner_distance_mean_mm"] = b.mean_corner_distance_mm;
+  m[prefix + "overshoot_max_mm"] = b.max_overshoot_mm;
+  m[prefix + "overshoot_mean_mm"] = b.mean_overshoot_mm;
+  nlohmann::json strokes = nlohmann::json::array();
+  for (const StrokeBreakFigures& f : b.strokes) {
+    strokes.push_back({{"stroke", f.stroke + 1},
+                       {"length_mm", f.length_mm},
+                       {"breaks", f.breaks},
+                       {"missing_mm", f.missing_mm},
+                       {"longest_break_mm", f.longest_break_mm},
+                       {"landing_missing_mm", f.landing_missing_mm},
+                       {"corner_distance_mm", f.corner_distance_mm},
+                       {"start_overshoot_mm", f.start_overshoot_mm},
+                       {"end_overshoot_mm", f.end_overshoot_mm}});
+  }
+  m[prefix + "per_stroke"] = strokes;
+}
+
 }  // namespace
 
 nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& context) {
@@ -51,6 +78,18 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);
   m["planned_coverage"] = planned.coverage;
   m["interrupted"] = result.interrupted_by != 0;
+  if (!result.camera_after.image.empty()) addBreaks(m, "", result.drawn_breaks);
+  if (!result.truth.ink.empty()) {
+    // The twin's true ink, at truth_px_per_mm: what the twin is judged by.
+    const DrawingComparison& t = result.expected_vs_truth;
+    m["truth_px_per_mm"] = result.truth_view.px_per_mm;
+    m["truth_match_expected_drawn"] = finiteOrNan(t.match);
+    m["truth_chamfer_mm"] = finiteOrNan(t.chamfer_mm);
+    m["truth_p95_distance_mm"] = finiteOrNan(t.p95_distance_mm);
+    m["truth_coverage"] = t.coverage;
+    m["truth_spurious_ink"] = t.spurious_ink;
+    addBreaks(m, "truth_", result.truth_breaks);
+  }
   if (result.camera_after.image.empty()) {
     // No picture of the drawing (the session stopped before it): nothing
     // drawn can be measured.

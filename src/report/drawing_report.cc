@@ -40,6 +40,14 @@ void writeRunOutputs(const std::string& folder, const SessionResult& result, nlo
   writePicture(partial / "planned.png", onPaper(result.planned.ink));
   writePicture(partial / "drawn.png", onPaper(result.drawn.ink));
   writePicture(partial / "drawn_front_view.png", result.drawn_front_view);
+  if (!result.truth.ink.empty()) {
+    writePicture(partial / "truth.png", onPaper(result.truth.ink));
+    writePicture(partial / "truth_breaks.png", breaksPicture(result.truth_expected, result.truth,
+                                                             result.truth_breaks.missing, result.truth_view));
+  }
+  if (!result.drawn.ink.empty())
+    writePicture(partial / "breaks.png",
+                 breaksPicture(result.expected, result.drawn, result.drawn_breaks.missing, result.view));
   writePicture(partial / "camera_before.png", result.camera_before.image);
   writePicture(partial / "camera_after.png", result.camera_after.image);
   if (!context.strokes_svg.empty())

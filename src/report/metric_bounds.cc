@@ -37,6 +37,16 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
     if (metrics.contains(key) && metrics[key].is_number() && !std::isfinite(metrics[key].get<double>()))
       violations.push_back(std::string(key) + " could not be measured from the final picture");
   }
+  // A blank drawing fails whatever the scenario's bounds: in each view that
+  // was judged, almost none of the expected line has ink.
+  for (const char* key : {"coverage", "truth_coverage"}) {
+    if (metrics.contains(key) && metrics[key].is_number() && metrics[key].get<double>() < kBlankCoverage) {
+      std::ostringstream text;
+      text << "the drawing is blank: " << key << " = " << metrics[key].get<double>() << " (less than "
+           << kBlankCoverage * 100 << " % of the expected line has ink)";
+      violations.push_back(text.str());
+    }
+  }
   return violations;
 }
 

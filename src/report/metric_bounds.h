@@ -9,9 +9,13 @@
 
 namespace baxter {
 
+// A drawing whose coverage (camera or true ink) is below this is blank.
+constexpr double kBlankCoverage = 0.05;
+
 // The scenario's bounds that the metrics miss, as text; a metric that is
-// missing, NaN or infinite misses its bound, and a drawing whose picture
-// cannot be measured misses too.
+// missing, NaN or infinite misses its bound, a drawing whose picture cannot
+// be measured misses too, and so does a blank drawing (kBlankCoverage),
+// bounds or none.
 std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Scenario& scenario);
 
 }  // namespace baxter

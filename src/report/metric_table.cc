@@ -94,6 +94,104 @@ std::vector<MetricInfo> buildTable() {
       Row("planned_coverage", "", "coverage of the expected drawing by the measured pen path")
           .higher()
           .bound(),
+      // Along each expected stroke, in the camera's front view (the
+      // truth_ ones: in the twin's true ink).
+      Row("stroke_coverage", "",
+          "fraction of the expected strokes' length with ink across them (±1.5 mm), breaks of 0.5 mm or more "
+          "counting as missing")
+          .higher()
+          .bound()
+          .drawn()
+          .compare("stroke cov.", 3),
+      Row("breaks", "",
+          "runs of at least 0.5 mm along the expected strokes with no ink across them (±1.5 mm)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("missing_mm", "mm", "the total length of those breaks").lower().bound().drawn(),
+      Row("missing_fraction", "", "the breaks' length over the expected strokes' length")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("longest_break_mm", "mm", "the longest break").lower().bound().drawn(),
+      Row("landing_missing_mm", "mm",
+          "missing length within 10 mm of each stroke's start, mean over the strokes")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("corner_distance_max_mm", "mm",
+          "the largest distance from an expected corner (a turn of 45° or more) to the ink")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("corner_distance_mean_mm", "mm", "the mean distance from the expected corners to the ink")
+          .lower()
+          .drawn(),
+      Row("overshoot_max_mm", "mm",
+          "the longest ink past a stroke's end along its line, beyond half the line's width")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("overshoot_mean_mm", "mm", "the mean of that over every stroke start and end").lower().drawn(),
+      Row("per_stroke", "", "those figures stroke by stroke"),
+      // The twin's true ink, in a front view finer than the camera's.
+      Row("truth_px_per_mm", "px/mm", "the scale of the true ink's front view").truth(),
+      Row("truth_match_expected_drawn", "", "matchShapes I1 of the expected and the true ink pictures")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_chamfer_mm", "mm", "chamfer distance of the true ink's centre line from the expected one")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_p95_distance_mm", "mm", "95th percentile of the true and expected centre lines' distances")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_coverage", "", "fraction of the expected line with true ink within 1.5 mm")
+          .higher()
+          .truth()
+          .bound()
+          .compare("true coverage", 3),
+      Row("truth_spurious_ink", "", "fraction of the true ink farther than 1.5 mm from any expected line")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_stroke_coverage", "", "stroke_coverage in the true ink")
+          .higher()
+          .truth()
+          .bound()
+          .compare("true stroke cov.", 3),
+      Row("truth_breaks", "", "breaks along the expected strokes in the true ink")
+          .lower()
+          .truth()
+          .bound()
+          .compare("true breaks", 0),
+      Row("truth_missing_mm", "mm", "their total length").lower().truth().bound(),
+      Row("truth_missing_fraction", "", "their length over the expected strokes' length")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_longest_break_mm", "mm", "the longest").lower().truth().bound(),
+      Row("truth_landing_missing_mm", "mm",
+          "missing true ink within 10 mm of each stroke's start, mean over the strokes")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_corner_distance_max_mm", "mm",
+          "the largest distance from an expected corner to the true ink")
+          .lower()
+          .truth()
+          .bound(),
+      Row("truth_corner_distance_mean_mm", "mm",
+          "the mean distance from the expected corners to the true ink")
+          .lower()
+          .truth(),
+      Row("truth_overshoot_max_mm", "mm", "the longest true ink past a stroke's end").lower().truth().bound(),
+      Row("truth_overshoot_mean_mm", "mm", "the mean true ink past the stroke starts and ends")
+          .lower()
+          .truth(),
+      Row("truth_per_stroke", "", "the true ink's figures stroke by stroke").truth(),
       // The sheet estimate against the truth.
       Row("plane_position_error_mm", "mm", "distance of the estimated sheet origin from the true one")
           .lower()

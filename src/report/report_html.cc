@@ -46,17 +46,29 @@ std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
     h << "<p><b>Stopped early:</b> " << htmlEscape(metrics.value("stop_reason", std::string())) << "</p>\n";
   }
   h << "<div class='grid'>\n";
-  for (const auto& [file, caption] :
-       std::vector<std::pair<std::string, std::string>>{{"expected.png", "Expected"},
-                                                        {"planned.png", "Planned (measured pen tip)"},
-                                                        {"drawn.png", "Drawn (camera)"},
-                                                        {"camera_before.png", "Camera before"},
-                                                        {"camera_after.png", "Camera after"}}) {
+  std::vector<std::pair<std::string, std::string>> pictures = {{"expected.png", "Expected"},
+                                                               {"planned.png", "Planned (measured pen tip)"},
+                                                               {"drawn.png", "Drawn (camera)"}};
+  if (metrics.contains("truth_coverage")) {
+    pictures.push_back({"truth.png", "Drawn (the twin's true ink)"});
+    pictures.push_back({"truth_breaks.png", "True ink along the strokes: missing red, extra blue"});
+  }
+  if (metrics.contains("breaks"))
+    pictures.push_back({"breaks.png", "Camera along the strokes: missing red, extra blue"});
+  pictures.push_back({"camera_before.png", "Camera before"});
+  pictures.push_back({"camera_after.png", "Camera after"});
+  for (const auto& [file, caption] : pictures) {
     h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>\n";
   }
   h << "</div>\n<h2>Metrics</h2>\n<table>\n";
   for (const auto& [key, value] : metrics.items()) {
     if (key == "versions") continue;
+    if (value.is_array() && value.size() > 4) {  // per-stroke figures: in metrics.json
+      h << "<tr><th>" << htmlEscape(key) << "</th><td>" << value.size()
+        << " entries, in metrics.json</td><td>" << htmlEscape(findMetric(key) ? findMetric(key)->meaning : "")
+        << "</td></tr>\n";
+      continue;
+    }
     const MetricInfo* info = findMetric(key);
     std::string note = info ? metricNote(*info) : "";
     if (info) note = std::string(info->meaning) + (note.empty() ? "" : " (" + note + ")");

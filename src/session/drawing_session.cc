@@ -229,13 +229,13 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   result.session_time_s = robot_.time() - start_time;
 
   // 7. Expected, planned and drawn pictures, compared.
-  evaluate(result, trajectory, config_);
+  evaluate(result, trajectory, config_, truth_);
   if (progress) progress({"done", 1.0, robot_.time()});
   return result;
 }
 
 void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajectory,
-                              const SessionConfig& config) {
+                              const SessionConfig& config, const SimulationTruth* truth) {
   // Expected (the reference), planned (the measured pen tip while drawing,
   // eq. 28) and drawn (the camera) pictures.
   const Eigen::Isometry3d oMr = result.sheet.rMo.inverse();
@@ -262,9 +262,22 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
     result.planned_paths.back().push_back((oMr * tick.pen_position).head<2>());
   }
   const FrontView& view = config.front_view;
+  result.view = view;
   result.expected = pathImage(result.expected_paths, view, config.expected_stroke_width);
   result.planned = pathImage(result.planned_paths, view, config.expected_stroke_width);
   result.expected_vs_planned = compareDrawings(result.expected, result.planned, view);
+  if (truth) {
+    // The true ink, finer than any camera: what the twin judges by.
+    FrontView& fine = result.truth_view;
+    fine = view;
+    fine.px_per_mm = config.truth_px_per_mm;
+    result.truth = truthFrontView(
+        truth->inkImage(), [truth](const Eigen::Vector2d& p) { return truth->inkPixel(p); }, fine);
+    result.truth_expected = pathImage(result.expected_paths, fine, config.expected_stroke_width);
+    result.expected_vs_truth = compareDrawings(result.truth_expected, result.truth, fine);
+    result.truth_breaks = strokeBreaks(result.expected_paths, result.truth.ink, fine,
+                                       halfLineWidthMm(result.truth, fine), config.breaks);
+  }
   if (result.camera_after.image.empty()) return;
   // The final picture's dots: the sheet has not moved since the estimate.
   DotTracker tracker(config.sheet_estimation.dots);
@@ -273,6 +286,8 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
   result.drawn_front_view = warpToFrontView(result.camera_after.image, dots, view);
   result.drawn = drawnImage(result.drawn_front_view, view, config.ink_threshold);
   result.expected_vs_drawn = compareDrawings(result.expected, result.drawn, view);
+  result.drawn_breaks = strokeBreaks(result.expected_paths, result.drawn.ink, view,
+                                     halfLineWidthMm(result.drawn, view), config.breaks);
 }
 
 }  // namespace baxter

@@ -14,6 +14,7 @@
 #include "control/drawing_controller.h"
 #include "control/force_band.h"
 #include "evaluation/drawing_evaluation.h"
+#include "evaluation/stroke_breaks.h"
 #include "model/joint_poses.h"
 #include "model/robot_model.h"
 #include "planning/pen_trajectory.h"
@@ -25,7 +26,10 @@ struct SessionConfig {
   BothArms initial_pose;  // where the arms start and end (drawing_ready)
   SheetConfig sheet;      // the sheet's layout (dots) as the robot knows it
   SheetEstimationConfig sheet_estimation;
-  FrontView front_view;                  // the sheet's drawing zone (frontViewOf)
+  FrontView front_view;  // the sheet's drawing zone (frontViewOf)
+  // The same zone for the twin's true ink, finer than the camera sees it.
+  double truth_px_per_mm = 4.0;
+  StrokeBreakConfig breaks;              // how breaks, corners and overshoot are looked for
   double expected_stroke_width = 0.002;  // m, of the expected and planned pictures
   int ink_threshold = 150;               // grey level below which the front view is ink
   double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
@@ -75,10 +79,19 @@ struct SessionResult {
   std::vector<SessionTick> log;
   SheetPolylines expected_paths;  // sheet frame, m
   SheetPolylines planned_paths;
+  FrontView view;  // the front view of expected, planned and drawn
   DrawingImage expected, planned, drawn;
   cv::Mat drawn_front_view;
   DrawingComparison expected_vs_planned;
   DrawingComparison expected_vs_drawn;
+  StrokeBreakSummary drawn_breaks;  // along the expected strokes, in the camera's front view
+  // In the twin: its true ink in a front view at truth_px_per_mm, the
+  // expected drawing at the same scale, and how they compare. Empty on the
+  // robot.
+  FrontView truth_view;
+  DrawingImage truth, truth_expected;
+  DrawingComparison expected_vs_truth;
+  StrokeBreakSummary truth_breaks;
   double drawing_time_s = 0.0;  // robot time spent following the trajectory
   double session_time_s = 0.0;  // robot time of the whole session
 };
@@ -99,7 +112,9 @@ class DrawingSession {
   // Step 7 alone: the expected, planned (from the log) and drawn (from
   // camera_after) pictures of a result and their comparisons. run() calls
   // it; a report rebuilt from a recording calls it again.
-  static void evaluate(SessionResult& result, const PenTrajectory& trajectory, const SessionConfig& config);
+  // With the twin's truth, its true ink is judged too.
+  static void evaluate(SessionResult& result, const PenTrajectory& trajectory, const SessionConfig& config,
+                       const SimulationTruth* truth = nullptr);
 
   // The first sample of the trajectory that the right arm cannot reach with
   // the pen perpendicular to the sheet, as a message; empty when all can.
