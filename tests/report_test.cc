@@ -96,7 +96,8 @@ TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
   for (const MetricInfo* metric : comparedMetrics()) names.push_back(metric->name);
   EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
                                              "coverage", "spurious_ink", "pen_force_in_band_fraction",
-                                             "max_pen_force_n", "drawing_time_s"}));
+                                             "pen_force_estimate_rms_error_n", "pen_lift_offs_per_s",
+                                             "pen_off_paper_fraction", "max_pen_force_n", "drawing_time_s"}));
 }
 
 TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {

@@ -189,6 +189,7 @@ PlayOutcome playGame(const PlayOptions& options) {
       context.true_rMo = d.true_rMo;
       context.wall_time_s = d.wall_time_s;
       context.pen_force_band = config.session.pen_force_band;
+      context.pen_force_limit = setup.controller.safety.pen_force_limit;
       nlohmann::json m = drawingMetrics(d.result, context);
       m.erase("versions");
       m["name"] = d.name;

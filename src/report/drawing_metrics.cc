@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "report/metric_table.h"
 
@@ -11,10 +12,13 @@ namespace {
 
 double finiteOrNan(double v) { return std::isfinite(v) ? v : std::nan(""); }
 
-// The fraction of each stroke's time, from its first contact to its end,
-// with the pen force inside the band.
-double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand& band, bool truth) {
-  int inside = 0, counted = 0, stroke = -2;
+// Visits each pen-down tick from its stroke's first touch (the first tick
+// that `touches`) to the stroke's end, and says whether it is that first
+// touch. The pen coming down onto the paper is not yet drawing: the pen
+// figures start where it arrives.
+template <class Touches, class Visit>
+void forEachTickAfterFirstTouch(const std::vector<SessionTick>& log, Touches touches, Visit visit) {
+  int stroke = -2;
   bool touched = false;
   for (const SessionTick& tick : log) {
     if (!tick.drawing) {
@@ -25,13 +29,85 @@ double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand&
       stroke = tick.stroke;
       touched = false;
     }
-    const double force = truth ? tick.true_force : tick.normal_force;
-    if (!touched && force <= 0.0) continue;
+    if (!touched && !touches(tick)) continue;
+    const bool first_touch = !touched;
     touched = true;
-    ++counted;
-    if (band.contains(force)) ++inside;
+    visit(tick, first_touch);
   }
+}
+
+double penForce(const SessionTick& tick, bool truth) { return truth ? tick.true_force : tick.normal_force; }
+
+// The fraction of each stroke's time, from its first contact to its end,
+// with the pen force (the truth's or the estimate's) inside the band.
+double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand& band, bool truth) {
+  int inside = 0, counted = 0;
+  forEachTickAfterFirstTouch(
+      log, [&](const SessionTick& tick) { return penForce(tick, truth) > 0.0; },
+      [&](const SessionTick& tick, bool) {
+        ++counted;
+        if (band.contains(penForce(tick, truth))) ++inside;
+      });
   return counted ? static_cast<double>(inside) / counted : 0.0;
+}
+
+// N: the RMS of the estimate's error against the true force over the same
+// ticks as the truth's force in band; NaN when the pen never touched.
+double forceEstimateRmsError(const std::vector<SessionTick>& log) {
+  double sum = 0.0;
+  int counted = 0;
+  forEachTickAfterFirstTouch(
+      log, [](const SessionTick& tick) { return tick.true_force > 0.0; },
+      [&](const SessionTick& tick, bool) {
+        const double error = tick.normal_force - tick.true_force;
+        sum += error * error;
+        ++counted;
+      });
+  return counted ? std::sqrt(sum / counted) : std::nan("");
+}
+
+// s: the control period of the log, the median time between its ticks (0
+// for fewer than two ticks or no time).
+double tickPeriod(const std::vector<SessionTick>& log) {
+  std::vector<double> steps;
+  for (size_t i = 1; i < log.size(); ++i) {
+    const double step = log[i].time - log[i - 1].time;
+    if (step > 0.0) steps.push_back(step);
+  }
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+// How the pen stayed on the paper after each stroke's first touch.
+struct PenContact {
+  int pen_down_ticks = 0;   // after each stroke's first touch
+  int off_paper_ticks = 0;  // of those, without contact
+  int lift_offs = 0;        // contact -> no contact within a stroke
+};
+
+PenContact penContact(const std::vector<SessionTick>& log) {
+  PenContact c;
+  bool was_in_contact = false;
+  forEachTickAfterFirstTouch(
+      log, [](const SessionTick& tick) { return tick.contact; },
+      [&](const SessionTick& tick, bool first_touch) {
+        ++c.pen_down_ticks;
+        if (!tick.contact) ++c.off_paper_ticks;
+        if (!first_touch && was_in_contact && !tick.contact) ++c.lift_offs;
+        was_in_contact = tick.contact;
+      });
+  return c;
+}
+
+// The most consecutive ticks of the log with the pen force above limit.
+int longestRunAbove(const std::vector<SessionTick>& log, double limit, bool truth) {
+  int longest = 0, run = 0;
+  for (const SessionTick& tick : log) {
+    run = penForce(tick, truth) > limit ? run + 1 : 0;
+    longest = std::max(longest, run);
+  }
+  return longest;
 }
 
 }  // namespace
@@ -71,6 +147,21 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["pen_force_band_n"] = {band.min, band.max};
   m["pen_force_band_set_by_controller"] = band.set_by_controller;
   m["pen_force_in_band_fraction"] = forceInBandFraction(result.log, band, context.have_truth);
+  m["pen_force_in_band_fraction_estimate"] = forceInBandFraction(result.log, band, false);
+  if (context.have_truth) {
+    m["pen_force_in_band_fraction_truth"] = forceInBandFraction(result.log, band, true);
+    m["pen_force_estimate_rms_error_n"] = finiteOrNan(forceEstimateRmsError(result.log));
+  }
+  const double period = tickPeriod(result.log);
+  const double force_limit =
+      context.scenario ? context.scenario->controller.safety.pen_force_limit : context.pen_force_limit;
+  m["longest_over_force_limit_s"] = longestRunAbove(result.log, force_limit, context.have_truth) * period;
+  const PenContact contact = penContact(result.log);
+  const double pen_down_s = contact.pen_down_ticks * period;
+  m["pen_lift_offs"] = contact.lift_offs;
+  m["pen_lift_offs_per_s"] = pen_down_s > 0 ? contact.lift_offs / pen_down_s : 0.0;
+  m["pen_off_paper_fraction"] =
+      contact.pen_down_ticks ? static_cast<double>(contact.off_paper_ticks) / contact.pen_down_ticks : 0.0;
   double max_force = 0, max_torque = 0, max_effort = 0;
   for (const SessionTick& tick : result.log) {
     max_force = std::max(max_force, context.have_truth ? tick.true_force : tick.normal_force);

@@ -30,6 +30,10 @@ struct RunContext {
   // The band the pen force is judged against when there is no scenario (a
   // game's drawings); with a scenario, penForceBand of its controller.
   ForceBand pen_force_band;
+  // N: the pressing force that stops the drawing (SafetyConfig's
+  // pen_force_limit) when there is no scenario; with a scenario, its
+  // controller's.
+  double pen_force_limit = SafetyConfig().pen_force_limit;
 };
 
 // The numbers of metrics.json.

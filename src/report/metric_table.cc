@@ -114,6 +114,39 @@ std::vector<MetricInfo> buildTable() {
           .higher()
           .bound()
           .compare("force in band", 3),
+      Row("pen_force_in_band_fraction_truth", "", "pen_force_in_band_fraction of the twin's true pen force")
+          .higher()
+          .truth()
+          .bound(),
+      Row("pen_force_in_band_fraction_estimate", "",
+          "pen_force_in_band_fraction of the controller's force estimate (from the estimate's first contact)")
+          .higher()
+          .bound(),
+      Row("pen_force_estimate_rms_error_n", "N",
+          "RMS of the controller's force estimate minus the true force, from each stroke's first true "
+          "contact to its end")
+          .lower()
+          .truth()
+          .bound()
+          .compare(),
+      Row("longest_over_force_limit_s", "s",
+          "longest continuous time the pen force was above the controller's pen_force_limit")
+          .lower()
+          .bound(),
+      // The pen on the paper: the twin's true contact, on the robot the force
+      // estimate above the session's contact_detection_force.
+      Row("pen_lift_offs", "", "times the pen left the paper within a stroke, after the stroke's first touch")
+          .lower(),
+      Row("pen_lift_offs_per_s", "1/s",
+          "pen_lift_offs per second of pen-down time after each stroke's first touch")
+          .lower()
+          .bound()
+          .compare("lift-offs/s", 2),
+      Row("pen_off_paper_fraction", "",
+          "fraction of pen-down time, after each stroke's first touch, with the pen off the paper")
+          .lower()
+          .bound()
+          .compare("off paper", 3),
       Row("max_pen_force_n", "N", "largest pen force of the session").lower().bound().compare(),
       Row("max_joint_torque_nm", "N·m", "largest commanded joint torque").lower().bound(),
       Row("max_measured_effort_nm", "N·m", "largest measured joint effort"),
