@@ -1,8 +1,11 @@
 #include "compare_output.h"
 
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "report/drawing_score.h"
 #include "report/metric_table.h"
 #include "report/report_html.h"
 
@@ -47,16 +50,60 @@ const std::string& thesisValue(const MetricInfo& metric, const ThesisMatchValues
                                                               : values.expected_drawn;
 }
 
+// One row of the tables: a scenario and its rank among the controllers of
+// its drawing (1 the best score).
+struct RankedRow {
+  std::string name;
+  int rank = 0;
+};
+
+// The scenarios as the tables show them: the drawings in the order first
+// given, each drawing's controllers best score first.
+std::vector<RankedRow> rankedRows(const CompareSummary& summary) {
+  std::vector<std::string> drawings;
+  std::map<std::string, std::vector<std::string>> of_drawing;
+  for (const std::string& name : summary.names) {
+    const std::string drawing = drawingOf(name, controllerOf(summary, name));
+    if (!of_drawing.count(drawing)) drawings.push_back(drawing);
+    of_drawing[drawing].push_back(name);
+  }
+  std::vector<RankedRow> rows;
+  for (const std::string& drawing : drawings) {
+    int rank = 0;
+    for (const std::string& name : rankedByScore(of_drawing[drawing], summary.stats))
+      rows.push_back({name, ++rank});
+  }
+  return rows;
+}
+
+// The score of a run from its metrics.json, "" when it has none to read.
+std::string runScoreText(const CompareJob& job) {
+  if (!job.drew()) return "";
+  std::ifstream in(job.out + "/metrics.json");
+  nlohmann::json m;
+  try {
+    in >> m;
+  } catch (const std::exception&) {
+    return "";
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", drawingScore(m));
+  return text;
+}
+
 }  // namespace
 
 std::string compareMarkdown(const CompareSummary& summary) {
   const std::vector<const MetricInfo*> compared = comparedMetrics();
   std::ostringstream md;
   md << "# Controller comparison\n\n"
-     << summary.runs << " run(s) per scenario, seeds from each scenario's own. Match values "
-     << "(matchShapes I1, lower is better) as the thesis's Tables 4 and 5, mean ± std; the thesis's "
-        "published values beside them.\n\n";
-  std::string header = "| drawing | controller |", rule = "|---|---|";
+     << summary.runs << " run(s) per scenario, seeds from each scenario's own, mean ± std. Each "
+     << "drawing's controllers are ranked by their runs' mean score, higher is better:\n\n    "
+     << kDrawingScoreFormula << "\n\n"
+     << "Match values (matchShapes I1, lower is better) as the thesis's Tables 4 and 5, the thesis's "
+        "published values beside them; they rank nothing, being blind to scale and position (a broken "
+        "drawing can match best).\n\n";
+  std::string header = "| drawing | controller | rank | score |", rule = "|---|---|---|---|";
   for (const MetricInfo* metric : compared) {
     if (!*metric->compare_heading) continue;
     header += std::string(" ") + metric->compare_heading + " |";
@@ -67,11 +114,13 @@ std::string compareMarkdown(const CompareSummary& summary) {
     }
   }
   md << header << "\n" << rule << "\n";
-  for (const std::string& name : summary.names) {
+  for (const RankedRow& row : rankedRows(summary)) {
+    const std::string& name = row.name;
     const std::string controller = controllerOf(summary, name), drawing = drawingOf(name, controller);
     const ThesisMatchValues thesis = thesisMatchValues(drawing, controller);
     const ScenarioStatistics& s = statsOf(summary, name);
-    md << "| " << mdField(drawing) << " | " << controller << " |";
+    md << "| " << mdField(drawing) << " | " << controller << " | " << row.rank << " | " << s.score.text(3)
+       << " |";
     for (const MetricInfo* metric : compared) {
       if (!*metric->compare_heading) continue;
       md << " " << s[metric->name].text(metric->compare_precision) << " |";
@@ -79,6 +128,12 @@ std::string compareMarkdown(const CompareSummary& summary) {
     }
     md << "\n";
   }
+  md << "\nControllers ranked by their score over every run of every drawing they drew:\n\n"
+     << "| rank | controller | score | drawings |\n|---|---|---|---|\n";
+  int rank = 0;
+  for (const ControllerScore& c : controllersByScore(summary.names, summary.controller_of, summary.stats))
+    md << "| " << ++rank << " | " << c.controller << " | " << c.score.text(3) << " | " << c.scenarios
+       << " |\n";
   char seconds[64];
   std::snprintf(seconds, sizeof seconds, "%.0f", summary.seconds);
   md << "\n"
@@ -100,14 +155,15 @@ std::string compareMarkdown(const CompareSummary& summary) {
 std::string compareCsv(const CompareSummary& summary) {
   const std::vector<const MetricInfo*> compared = comparedMetrics();
   std::ostringstream csv;
-  csv << "scenario,drawing,controller,runs";
+  csv << "scenario,drawing,controller,runs,rank,score_mean,score_std";
   for (const MetricInfo* metric : compared) csv << "," << metric->name << "_mean," << metric->name << "_std";
   csv << "\n";
-  for (const std::string& name : summary.names) {
+  for (const RankedRow& row : rankedRows(summary)) {
+    const std::string& name = row.name;
     const std::string controller = controllerOf(summary, name);
     const ScenarioStatistics& s = statsOf(summary, name);
     csv << csvField(name) << "," << csvField(drawingOf(name, controller)) << "," << controller << ","
-        << s["chamfer_mm"].values.size();
+        << s.score.values.size() << "," << row.rank << "," << s.score.mean() << "," << s.score.stddev();
     for (const MetricInfo* metric : compared)
       csv << "," << s[metric->name].mean() << "," << s[metric->name].stddev();
     csv << "\n";
@@ -120,10 +176,13 @@ std::string compareHtml(const CompareSummary& summary) {
   html << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Controller comparison</title><style>"
           "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
           "padding:4px;vertical-align:top}img{width:260px}.bad{color:#b00}</style></head><body>"
-          "<h1>Controller comparison</h1><p>Drawn pictures (front view, thresholded) of each run; see "
-          "compare.md for the numbers.</p><table>";
-  for (const std::string& name : summary.names) {
-    html << "<tr><th>" << htmlEscape(name) << "</th>";
+          "<h1>Controller comparison</h1><p>Drawn pictures (front view, thresholded) of each run, each "
+          "drawing's controllers best score first; see compare.md for the numbers. The score:</p><pre>"
+       << htmlEscape(kDrawingScoreFormula) << "</pre><table>";
+  for (const RankedRow& row : rankedRows(summary)) {
+    const std::string& name = row.name;
+    html << "<tr><th>" << htmlEscape(name) << "<br>rank " << row.rank << ", score "
+         << htmlEscape(statsOf(summary, name).score.text(3)) << "</th>";
     for (const CompareJob& job : summary.jobs_run) {
       if (job.name != name) continue;
       const std::string run = "runs/" + job.folder + "/run" + std::to_string(job.run + 1);
@@ -131,7 +190,10 @@ std::string compareHtml(const CompareSummary& summary) {
       html << "<td><a href='" << htmlEscape(run) << "/report.html'><img src='" << htmlEscape(run)
            << "/drawn.png' alt='no picture'></a><br>run " << job.run + 1 << ": "
            << (status == "passed" ? "" : "<span class='bad'>") << htmlEscape(status)
-           << (status == "passed" ? "" : "</span>") << "</td>";
+           << (status == "passed" ? "" : "</span>");
+      const std::string score = runScoreText(job);
+      if (!score.empty()) html << ", score " << score;
+      html << "</td>";
     }
     html << "</tr>";
   }

@@ -1,6 +1,7 @@
-// compare's outputs: compare.md (the table people read, the thesis's
-// values beside the twin's), compare.csv (every compared metric's mean
-// and std) and compare.html (the drawn pictures in a grid).
+// compare's outputs: compare.md (the table people read, each drawing's
+// controllers ranked by score, the thesis's match values beside the twin's),
+// compare.csv (the rank, the score's and every compared metric's mean and
+// std) and compare.html (the drawn pictures in a grid, each run's score).
 #pragma once
 
 #include <map>

@@ -1,8 +1,10 @@
 #include "report/compare_statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "report/drawing_score.h"
 #include "report/metric_table.h"
 
 namespace baxter {
@@ -39,12 +41,61 @@ void ScenarioStatistics::addRun(const nlohmann::json& m) {
     const char* key = metric->name;
     if (m.contains(key) && m[key].is_number()) metrics[key].add(m[key].get<double>());
   }
+  score.add(drawingScore(m));
 }
 
 const Statistic& ScenarioStatistics::operator[](const std::string& metric) const {
   static const Statistic none;
   const auto found = metrics.find(metric);
   return found == metrics.end() ? none : found->second;
+}
+
+namespace {
+
+// Higher mean first; a statistic without values after every one with.
+bool scoresBetter(const Statistic& a, const Statistic& b) {
+  const double x = a.mean(), y = b.mean();
+  if (std::isnan(y)) return !std::isnan(x);
+  return !std::isnan(x) && x > y;
+}
+
+}  // namespace
+
+std::vector<std::string> rankedByScore(const std::vector<std::string>& names,
+                                       const std::map<std::string, ScenarioStatistics>& stats) {
+  static const ScenarioStatistics none;
+  auto of = [&](const std::string& name) -> const Statistic& {
+    const auto found = stats.find(name);
+    return (found == stats.end() ? none : found->second).score;
+  };
+  std::vector<std::string> ranked = names;
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [&](const std::string& a, const std::string& b) { return scoresBetter(of(a), of(b)); });
+  return ranked;
+}
+
+std::vector<ControllerScore> controllersByScore(const std::vector<std::string>& names,
+                                                const std::map<std::string, std::string>& controller_of,
+                                                const std::map<std::string, ScenarioStatistics>& stats) {
+  std::vector<ControllerScore> controllers;
+  for (const std::string& name : names) {
+    const auto controller = controller_of.find(name);
+    const std::string type = controller == controller_of.end() ? std::string() : controller->second;
+    auto found = std::find_if(controllers.begin(), controllers.end(),
+                              [&](const ControllerScore& c) { return c.controller == type; });
+    if (found == controllers.end()) {
+      controllers.push_back({type, {}, 0});
+      found = controllers.end() - 1;
+    }
+    ++found->scenarios;
+    const auto s = stats.find(name);
+    if (s == stats.end()) continue;
+    for (double v : s->second.score.values) found->score.add(v);
+  }
+  std::stable_sort(
+      controllers.begin(), controllers.end(),
+      [](const ControllerScore& a, const ControllerScore& b) { return scoresBetter(a.score, b.score); });
+  return controllers;
 }
 
 namespace {

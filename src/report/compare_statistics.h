@@ -1,5 +1,6 @@
 // compare's figures: each scenario's metrics over its runs (mean ± std),
-// and the thesis's published match values to put beside them.
+// its runs' scores (report/drawing_score.h) and the ranking by them, and the
+// thesis's published match values to put beside them.
 #pragma once
 
 #include <map>
@@ -22,11 +23,31 @@ struct Statistic {
 // Each compared metric (report/metric_table.h) of one scenario's runs.
 struct ScenarioStatistics {
   std::map<std::string, Statistic> metrics;
-  // Adds the compared numbers of one run's metrics.json.
+  // drawingScore of each run, in the order added.
+  Statistic score;
+  // Adds the compared numbers and the score of one run's metrics.json.
   void addRun(const nlohmann::json& run_metrics);
   // The metric's statistic (empty when no run measured it).
   const Statistic& operator[](const std::string& metric) const;
 };
+
+// The scenarios, best first by their runs' mean score (those without a
+// scored run last), the order given kept between equal scores.
+std::vector<std::string> rankedByScore(const std::vector<std::string>& names,
+                                       const std::map<std::string, ScenarioStatistics>& stats);
+
+// One controller's score over every run of every scenario it drew.
+struct ControllerScore {
+  std::string controller;
+  Statistic score;
+  int scenarios = 0;
+};
+
+// The controllers of the scenarios (scenario name -> controller name), best
+// first by their mean score over all their runs, as rankedByScore.
+std::vector<ControllerScore> controllersByScore(const std::vector<std::string>& names,
+                                                const std::map<std::string, std::string>& controller_of,
+                                                const std::map<std::string, ScenarioStatistics>& stats);
 
 // The thesis's match values (Tables 4 and 5, section 9) of a drawing with
 // a controller, as printed ("mean ± std"); "" where it gives none.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "report/drawing_score.h"
 #include "report/metric_table.h"
 
 namespace baxter {
@@ -176,6 +177,7 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["sim_time_s"] = result.session_time_s;
   m["wall_time_s"] = context.wall_time_s;
   m["real_time_factor"] = context.wall_time_s > 0 ? result.session_time_s / context.wall_time_s : 0.0;
+  m["score"] = drawingScore(m);
   nlohmann::json versions;
   for (const auto& [library, version] : context.versions) versions[library] = version;
   m["versions"] = versions;

@@ -1,5 +1,7 @@
 #include "report/metric_table.h"
 
+#include "report/drawing_score.h"
+
 namespace baxter {
 
 namespace {
@@ -151,6 +153,8 @@ std::vector<MetricInfo> buildTable() {
       Row("max_joint_torque_nm", "N·m", "largest commanded joint torque").lower().bound(),
       Row("max_measured_effort_nm", "N·m", "largest measured joint effort"),
       Row("sheet_residual_px", "px", "reprojection residual of the sheet estimate").lower(),
+      // compare's ranking (report/drawing_score.h).
+      Row("score", "", kDrawingScoreFormula).higher(),
       // Time.
       Row("drawing_time_s", "s", "robot time spent following the trajectory").bound().compare(),
       Row("sim_time_s", "s", "robot time of the whole session"),
