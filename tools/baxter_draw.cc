@@ -266,8 +266,10 @@ int main(int argc, char** argv) {
   CLI::App* compare = app.add_subcommand(
       "compare",
       "Run a matrix of scenarios, each several times with its own seed, in parallel processes, and\n"
-      "write compare.md and compare.csv (mean ± std, laid out like the thesis's Tables 4 and 5, its\n"
-      "published values beside them) and compare.html (the drawn pictures in a grid).");
+      "write compare.md and compare.csv (mean ± std, each drawing's controllers ranked by the score\n"
+      "coverage - spurious_ink - min(chamfer_mm / 4 mm, 1) - (1 - pen_force_in_band_fraction) / 2,\n"
+      "the match values beside the thesis's Tables 4 and 5) and compare.html (the drawn pictures in a\n"
+      "grid, each run's score).");
   compare->add_option("SCENARIO", compare_scenarios, "scenario files")->required();
   compare->add_option("--runs", compare_runs, "runs per scenario")
       ->check(CLI::Range(1, 100))

@@ -98,8 +98,8 @@ std::string compareMarkdown(const CompareSummary& summary) {
   std::ostringstream md;
   md << "# Controller comparison\n\n"
      << summary.runs << " run(s) per scenario, seeds from each scenario's own, mean ± std. Each "
-     << "drawing's controllers are ranked by their runs' mean score, higher is better:\n\n    "
-     << kDrawingScoreFormula << "\n\n"
+     << "drawing's controllers are ranked by their runs' mean score:\n\n    " << kDrawingScoreFormula
+     << "\n\n"
      << "Match values (matchShapes I1, lower is better) as the thesis's Tables 4 and 5, the thesis's "
         "published values beside them; they rank nothing, being blind to scale and position (a broken "
         "drawing can match best).\n\n";
