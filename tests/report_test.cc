@@ -32,6 +32,9 @@ SessionResult aDrawnResult() {
   SessionResult result;
   result.completed = true;
   result.camera_after.image = cv::Mat(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  result.expected_vs_drawn.coverage = 0.9;  // not blank
+  result.truth.ink = cv::Mat::zeros(10, 10, CV_8UC1);
+  result.expected_vs_truth.coverage = 0.9;
   for (double force : {3.3, 4.0, 4.9}) {
     SessionTick tick;
     tick.drawing = true;
@@ -95,8 +98,10 @@ TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
   std::vector<std::string> names;
   for (const MetricInfo* metric : comparedMetrics()) names.push_back(metric->name);
   EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
-                                             "coverage", "spurious_ink", "pen_force_in_band_fraction",
-                                             "max_pen_force_n", "drawing_time_s"}));
+                                             "coverage", "spurious_ink", "truth_stroke_coverage",
+                                             "truth_breaks", "pen_force_in_band_fraction",
+                                             "pen_force_estimate_rms_error_n", "pen_lift_offs_per_s",
+                                             "pen_off_paper_fraction", "max_pen_force_n", "drawing_time_s"}));
 }
 
 TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {
