@@ -51,8 +51,8 @@ std::vector<Stroke> scaleAndMoveStrokes(const std::vector<Stroke>& strokes, doub
   return moved;
 }
 
-std::vector<Stroke> fitStrokes(const std::vector<Stroke>& strokes, const Eigen::Vector2d& box,
-                               const Eigen::Vector2d& centre) {
+StrokePlacement fitPlacement(const std::vector<Stroke>& strokes, const Eigen::Vector2d& box,
+                             const Eigen::Vector2d& centre) {
   const StrokeBounds bounds = strokeBounds(strokes);
   const Eigen::Vector2d size = bounds.size();
   if (box.x() <= 0.0) throw std::runtime_error("fitting strokes: the width to fit must be positive");
@@ -63,7 +63,13 @@ std::vector<Stroke> fitStrokes(const std::vector<Stroke>& strokes, const Eigen::
   // stands for the largest extent.
   if (size.x() <= 0.0 && size.y() > 0.0 && box.y() <= 0.0) scale = box.x() / size.y();
   if (scale >= 1e300) throw std::runtime_error("fitting strokes: the strokes have no extent to scale");
-  return scaleAndMoveStrokes(strokes, scale, centre - scale * bounds.centre());
+  return {scale, centre - scale * bounds.centre()};
+}
+
+std::vector<Stroke> fitStrokes(const std::vector<Stroke>& strokes, const Eigen::Vector2d& box,
+                               const Eigen::Vector2d& centre) {
+  const StrokePlacement placement = fitPlacement(strokes, box, centre);
+  return scaleAndMoveStrokes(strokes, placement.scale, placement.offset);
 }
 
 Stroke reversed(const Stroke& stroke) {

@@ -45,6 +45,18 @@ StrokeBounds strokeBounds(const std::vector<Stroke>& strokes);
 std::vector<Stroke> scaleAndMoveStrokes(const std::vector<Stroke>& strokes, double scale,
                                         const Eigen::Vector2d& offset);
 
+// A uniform scale and a move, p to scale * p + offset: where a stage puts
+// its input on the sheet.
+struct StrokePlacement {
+  double scale = 1.0;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+};
+
+// The placement fitStrokes applies: the strokes' bounds scaled uniformly to
+// fit inside the box, their centre moved to centre. Throws as fitStrokes.
+StrokePlacement fitPlacement(const std::vector<Stroke>& strokes, const Eigen::Vector2d& box,
+                             const Eigen::Vector2d& centre);
+
 // The strokes scaled uniformly so that their bounds fit inside the box
 // (width, height; a height of zero or less constrains the width only), with
 // the centre of the bounds moved to centre. Throws when the strokes have no
