@@ -430,6 +430,8 @@ RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig&
     scale = static_cast<double>(image.cols) / reduced.width;
   }
   result.processed_size = binary.size();
+  result.ink = binary;
+  result.input_px_per_processed_px = scale;
   cv::Mat padded;
   cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat distance;
@@ -512,10 +514,33 @@ RasterStrokes extractStrokesFromFile(const std::string& path, const StrokeExtrac
   return extractStrokesFromBytes(bytes, config, path);
 }
 
+namespace {
+
+Eigen::Vector2d imageCentre(const RasterStrokes& raster) {
+  return {(raster.image_size.width - 1) / 2.0, (raster.image_size.height - 1) / 2.0};
+}
+
+}  // namespace
+
+StrokePlacement pixelPlacement(const RasterStrokes& raster, double metres_per_pixel,
+                               const Eigen::Vector2d& centre) {
+  return {metres_per_pixel, centre - metres_per_pixel * imageCentre(raster)};
+}
+
+Eigen::Matrix<double, 2, 3> processedPixelToSheet(const RasterStrokes& raster,
+                                                  const StrokePlacement& placement) {
+  const double k = raster.input_px_per_processed_px;
+  Eigen::Matrix<double, 2, 3> map;
+  map.leftCols<2>() = placement.scale * k * Eigen::Matrix2d::Identity();
+  map.col(2) = placement.scale * Eigen::Vector2d::Constant(0.5 * k - 0.5) + placement.offset;
+  return map;
+}
+
 std::vector<Stroke> pixelStrokesToSheet(const RasterStrokes& raster, double metres_per_pixel,
                                         const Eigen::Vector2d& centre) {
-  const Eigen::Vector2d image_centre((raster.image_size.width - 1) / 2.0,
-                                     (raster.image_size.height - 1) / 2.0);
+  // (p - c) r + centre rather than pixelPlacement's r p + offset: the same
+  // map, and the planned strokes as they always were, to the last bit.
+  const Eigen::Vector2d image_centre = imageCentre(raster);
   std::vector<Stroke> strokes;
   for (const auto& path : raster.strokes_px) {
     Stroke stroke;

@@ -62,7 +62,13 @@ struct RasterStrokes {
   cv::Size image_size;         // px, of the input image
   cv::Size processed_size;     // px, after any reduction
   double line_width_px = 0.0;  // measured on the binary image, input pixels
-  double threshold_ms = 0.0;   // measured stage times
+  // The binary image the thinning saw (255 ink on 0, processed_size): the
+  // input's own drawing, as the reference of what is drawn from it.
+  cv::Mat ink;
+  // Input pixels per processed pixel (1 unless reduced): processed pixel q
+  // is input pixel (q + 0.5) * input_px_per_processed_px - 0.5.
+  double input_px_per_processed_px = 1.0;
+  double threshold_ms = 0.0;  // measured stage times
   double thinning_ms = 0.0;
   double tracing_ms = 0.0;
   // Whether the image was reduced before thinning.
@@ -92,5 +98,15 @@ RasterStrokes extractStrokesFromFile(const std::string& path, const StrokeExtrac
 // frame, m); r in metres per pixel.
 std::vector<Stroke> pixelStrokesToSheet(const RasterStrokes& raster, double metres_per_pixel,
                                         const Eigen::Vector2d& centre = Eigen::Vector2d::Zero());
+
+// The placement pixelStrokesToSheet applies, input pixels to sheet metres.
+StrokePlacement pixelPlacement(const RasterStrokes& raster, double metres_per_pixel,
+                               const Eigen::Vector2d& centre = Eigen::Vector2d::Zero());
+
+// The affine map from the processed pixels of raster.ink to sheet metres
+// (sheet point = map * (u, v, 1)) for strokes placed from input pixels by
+// placement: the reduction undone, then the placement.
+Eigen::Matrix<double, 2, 3> processedPixelToSheet(const RasterStrokes& raster,
+                                                  const StrokePlacement& placement);
 
 }  // namespace baxter
