@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace baxter {
@@ -19,11 +20,16 @@ int chordsPerTurn(double radius, double tolerance) {
   return (chords + 3) / 4 * 4;
 }
 
+constexpr double kAnySpacing = std::numeric_limits<double>::infinity();
+
 // The arc centre + radius (cos a, sin a) for a from `from` to `to` (rad, in
-// the sheet's y-down frame, so increasing a turns clockwise as seen).
-Stroke arc(const Eigen::Vector2d& centre, double radius, double from, double to, double tolerance) {
+// the sheet's y-down frame, so increasing a turns clockwise as seen), with
+// chords also no longer than max_spacing (m).
+Stroke arc(const Eigen::Vector2d& centre, double radius, double from, double to, double tolerance,
+           double max_spacing = kAnySpacing) {
   const int n = std::max(
-      2, static_cast<int>(std::ceil(chordsPerTurn(radius, tolerance) * std::abs(to - from) / (2 * M_PI))));
+      {2, static_cast<int>(std::ceil(chordsPerTurn(radius, tolerance) * std::abs(to - from) / (2 * M_PI))),
+       static_cast<int>(std::ceil(radius * std::abs(to - from) / max_spacing))});
   Stroke stroke;
   for (int i = 0; i <= n; ++i) {
     const double a = from + (to - from) * i / n;
@@ -57,24 +63,38 @@ std::vector<Stroke> rectangleShape(double width, double height, const Eigen::Vec
   return {stroke};
 }
 
-std::vector<Stroke> circleShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+namespace {
+
+std::vector<Stroke> circleCurve(double diameter, const Eigen::Vector2d& centre, double tolerance,
+                                double max_spacing) {
   requirePositive(diameter, "circle: the diameter");
-  Stroke stroke = arc(centre, diameter / 2, M_PI, 3 * M_PI, tolerance);
+  Stroke stroke = arc(centre, diameter / 2, M_PI, 3 * M_PI, tolerance, max_spacing);
   stroke.points.back() = stroke.points.front();  // exactly closed
   return {stroke};
 }
 
-std::vector<Stroke> smileyShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+std::vector<Stroke> smileyCurves(double diameter, const Eigen::Vector2d& centre, double tolerance,
+                                 double max_spacing) {
   requirePositive(diameter, "smiley: the diameter");
-  std::vector<Stroke> strokes = circleShape(diameter, centre, tolerance);
+  std::vector<Stroke> strokes = circleCurve(diameter, centre, tolerance, max_spacing);
   const double eye_radius = 0.07 * diameter;
   for (const double side : {-1.0, 1.0}) {
     const Eigen::Vector2d eye = centre + diameter * Eigen::Vector2d(0.17 * side, -0.10);
-    strokes.push_back(arc(eye, eye_radius, M_PI, 2 * M_PI, tolerance));  // over the top
+    strokes.push_back(arc(eye, eye_radius, M_PI, 2 * M_PI, tolerance, max_spacing));  // over the top
   }
   const Eigen::Vector2d mouth = centre + diameter * Eigen::Vector2d(0.0, 0.05);
-  strokes.push_back(arc(mouth, 0.25 * diameter, M_PI, 0.0, tolerance));  // through the bottom
+  strokes.push_back(arc(mouth, 0.25 * diameter, M_PI, 0.0, tolerance, max_spacing));  // through the bottom
   return strokes;
+}
+
+}  // namespace
+
+std::vector<Stroke> circleShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+  return circleCurve(diameter, centre, tolerance, kAnySpacing);
+}
+
+std::vector<Stroke> smileyShape(double diameter, const Eigen::Vector2d& centre, double tolerance) {
+  return smileyCurves(diameter, centre, tolerance, kAnySpacing);
 }
 
 Eigen::Vector2d TicTacToeBoard::cellCentre(int row, int column) const {
@@ -236,7 +256,12 @@ ShapeSpec parseShapeSpec(const std::string& spec) {
   return parsed;
 }
 
-std::vector<Stroke> shapeStrokes(const ShapeSpec& spec, const Eigen::Vector2d& centre) {
+namespace {
+
+// The shape with its arcs' chords at most max_spacing long (m); its
+// straight segments as they are.
+std::vector<Stroke> shapeWithSpacing(const ShapeSpec& spec, const Eigen::Vector2d& centre,
+                                     double max_spacing) {
   auto fail = [&](const std::string& what) -> std::runtime_error {
     return std::runtime_error(shapeSpecText(spec) + ": " + what + " (shapes: " + shapeSpecHelp() + ")");
   };
@@ -254,9 +279,9 @@ std::vector<Stroke> shapeStrokes(const ShapeSpec& spec, const Eigen::Vector2d& c
     case ShapeKind::kRectangle:
       return rectangleShape(orDefault(spec.width, 0.300), orDefault(spec.height, 0.150), centre);
     case ShapeKind::kCircle:
-      return circleShape(orDefault(spec.size, 0.100), centre);
+      return circleCurve(orDefault(spec.size, 0.100), centre, kShapeArcTolerance, max_spacing);
     case ShapeKind::kSmiley:
-      return smileyShape(orDefault(spec.size, 0.200), centre);
+      return smileyCurves(orDefault(spec.size, 0.200), centre, kShapeArcTolerance, max_spacing);
     case ShapeKind::kBoard:
       board.size = orDefault(spec.size, 0.150);
       return boardShape(board);
@@ -265,10 +290,39 @@ std::vector<Stroke> shapeStrokes(const ShapeSpec& spec, const Eigen::Vector2d& c
       return crossShape(orDefault(spec.size, 0.030), centre);
     case ShapeKind::kCircleMark:
       if (spec.row > 0)
-        return circleMarkShape(board.markSize(), board.cellCentre(spec.row - 1, spec.column - 1));
-      return circleMarkShape(orDefault(spec.size, 0.030), centre);
+        return circleCurve(board.markSize(), board.cellCentre(spec.row - 1, spec.column - 1),
+                           kShapeArcTolerance, max_spacing);
+      return circleCurve(orDefault(spec.size, 0.030), centre, kShapeArcTolerance, max_spacing);
   }
   throw fail("no such shape");
+}
+
+}  // namespace
+
+std::vector<Stroke> shapeStrokes(const ShapeSpec& spec, const Eigen::Vector2d& centre) {
+  return shapeWithSpacing(spec, centre, kAnySpacing);
+}
+
+std::vector<Stroke> shapeCurves(const ShapeSpec& spec, const Eigen::Vector2d& centre, double max_spacing) {
+  if (!(max_spacing >= 1e-6)) {
+    throw std::runtime_error(shapeSpecText(spec) +
+                             ": the spacing of the curves' points must be at least 1 um");
+  }
+  std::vector<Stroke> curves = shapeWithSpacing(spec, centre, max_spacing);
+  // Straight segments are exact at any point along them.
+  for (Stroke& curve : curves) {
+    std::vector<Eigen::Vector2d> points;
+    for (size_t i = 0; i < curve.points.size(); ++i) {
+      if (i > 0) {
+        const Eigen::Vector2d a = curve.points[i - 1], b = curve.points[i];
+        const int n = static_cast<int>(std::ceil((b - a).norm() / max_spacing));
+        for (int k = 1; k < n; ++k) points.push_back(a + (b - a) * k / n);
+      }
+      points.push_back(curve.points[i]);
+    }
+    curve.points = std::move(points);
+  }
+  return curves;
 }
 
 std::vector<Stroke> shapeFromSpec(const std::string& spec, const Eigen::Vector2d& centre) {

@@ -86,6 +86,12 @@ ShapeSpec parseShapeSpec(const std::string& text);
 std::vector<Stroke> shapeStrokes(const ShapeSpec& spec,
                                  const Eigen::Vector2d& centre = Eigen::Vector2d::Zero());
 
+// The shape's true curves, as shapeStrokes places them, with no two
+// neighbouring points farther apart than max_spacing (m): arcs sampled on
+// the arc, straight segments divided. Throws as shapeStrokes, and for a
+// spacing under 1 um.
+std::vector<Stroke> shapeCurves(const ShapeSpec& spec, const Eigen::Vector2d& centre, double max_spacing);
+
 // The strokes of a shape given as text (the command line's and the
 // scenarios' syntax, sizes in millimetres), centred at centre:
 //   shape:rectangle[:WxH]     default 300x150
