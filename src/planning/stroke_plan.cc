@@ -149,6 +149,7 @@ StrokePlan planSource(const StrokeSource& source, const std::string& input, cons
                                  "not a scale or a size to fit");
       }
       strokes = shapeStrokes(source.shape, config.centre);
+      plan.reference.paths = shapeCurves(source.shape, config.centre, kReferenceSampleSpacing);
       break;
     case StrokeInputKind::kImage: {
       plan.raster = extractStrokesFromFile(source.path, config.extraction);
@@ -161,12 +162,18 @@ StrokePlan planSource(const StrokeSource& source, const std::string& input, cons
                              std::to_string(plan.raster.processed_size.width) + "x" +
                              std::to_string(plan.raster.processed_size.height) + " px before thinning");
       }
+      StrokePlacement placement;
       if (scale_given) {
         strokes = pixelStrokesToSheet(plan.raster, config.metres_per_pixel, config.centre);
+        placement = pixelPlacement(plan.raster, config.metres_per_pixel, config.centre);
       } else {
-        strokes = fitStrokes(pixelStrokes(plan.raster), fit_given ? config.fit_size : config.default_fit_size,
-                             config.centre);
+        const std::vector<Stroke> pixel_strokes = pixelStrokes(plan.raster);
+        placement =
+            fitPlacement(pixel_strokes, fit_given ? config.fit_size : config.default_fit_size, config.centre);
+        strokes = scaleAndMoveStrokes(pixel_strokes, placement.scale, placement.offset);
       }
+      plan.reference.ink = plan.raster.ink;
+      plan.reference.sheet_from_pixel = processedPixelToSheet(plan.raster, placement);
       break;
     }
     case StrokeInputKind::kSvg: {
@@ -194,6 +201,7 @@ StrokePlan planSource(const StrokeSource& source, const std::string& input, cons
                                                        : strokeBounds(svg.strokes).centre();
         strokes = scaleAndMoveStrokes(svg.strokes, scale, config.centre - scale * page_centre);
       }
+      plan.reference.paths = strokes;
       break;
     }
   }

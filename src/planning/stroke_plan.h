@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/scene_config.h"
+#include "planning/input_reference.h"
 #include "planning/pen_trajectory.h"
 #include "planning/shapes.h"
 #include "planning/stroke.h"
@@ -62,6 +63,7 @@ struct StrokePlan {
   double pen_up_travel_as_given = 0.0;  // m, penUpTravel in the input's order
   double pen_up_travel = 0.0;           // m, penUpTravel in the drawing order
   RasterStrokes raster;                 // for images: pixel strokes and stage times
+  InputReference reference;             // the drawing the input asks for, placed as the strokes are
   std::vector<std::string> notes;       // e.g. a reduced image, a drawing over the dots
 };
 
