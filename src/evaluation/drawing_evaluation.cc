@@ -56,8 +56,14 @@ DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, i
     cv::rectangle(image.ink, corner - cv::Point(blank, blank), corner + cv::Point(blank, blank),
                   cv::Scalar(0), cv::FILLED);
   }
-  cv::ximgproc::thinning(image.ink, image.centre_line, cv::ximgproc::THINNING_GUOHALL);
+  image.centre_line = centreLineOf(image.ink);
   return image;
+}
+
+cv::Mat centreLineOf(const cv::Mat& ink) {
+  cv::Mat centre_line;
+  cv::ximgproc::thinning(ink, centre_line, cv::ximgproc::THINNING_GUOHALL);
+  return centre_line;
 }
 
 DrawingImage pathImage(const SheetPolylines& paths, const FrontView& view, double stroke_width_m) {
@@ -107,6 +113,68 @@ std::vector<float> distancesTo(const cv::Mat& from_line, const cv::Mat& to_line,
   return distances;
 }
 
+// Vossepoel and Smeulders (1982): the length of a digital straight line
+// from its chain of steps, errors under 1 % in every direction where the
+// plain count (1 and sqrt(2)) is up to 8 % long: a step along a row or a
+// column counts 0.980 px, a diagonal one 1.406 px, and every change of
+// direction takes off 0.091 px.
+constexpr double kEvenStepPx = 0.980, kOddStepPx = 1.406, kCornerPx = 0.091;
+
+// The length each centre-line pixel stands for (px, in the order
+// distancesTo visits them): half of each step to its neighbours, less the
+// corner term where the two steps through it differ. The steps are taken
+// on the line thinned once more (centreLineOf), which takes out the extra
+// pixels of a staircase (a path drawn with cv::line from short segments
+// has them) that would count two row-and-column steps for one diagonal;
+// a pixel taken out stands for no length.
+std::vector<float> pixelLengths(const cv::Mat& line) {
+  const cv::Mat minimal = cv::countNonZero(line) > 0 ? centreLineOf(line) : line;
+  auto on = [&](int r, int c) {
+    return r >= 0 && c >= 0 && r < minimal.rows && c < minimal.cols && minimal.at<uchar>(r, c);
+  };
+  std::vector<float> lengths;
+  for (int r = 0; r < line.rows; ++r) {
+    for (int c = 0; c < line.cols; ++c) {
+      if (!line.at<uchar>(r, c)) continue;
+      if (!on(r, c)) {
+        lengths.push_back(0.0f);
+        continue;
+      }
+      double steps = 0.0;
+      std::vector<cv::Point> neighbours;
+      for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+        if (on(r + d.y, c + d.x)) {
+          steps += kEvenStepPx;
+          neighbours.push_back(d);
+        }
+      }
+      // A diagonal joined already through a pixel beside both ends is not
+      // a step of its own.
+      for (const cv::Point d : {cv::Point(1, 1), cv::Point(-1, 1), cv::Point(1, -1), cv::Point(-1, -1)}) {
+        if (on(r + d.y, c + d.x) && !on(r + d.y, c) && !on(r, c + d.x)) {
+          steps += kOddStepPx;
+          neighbours.push_back(d);
+        }
+      }
+      double length = 0.5 * steps;
+      if (neighbours.size() == 2 && neighbours[0] + neighbours[1] != cv::Point(0, 0)) length -= kCornerPx;
+      lengths.push_back(static_cast<float>(length));
+    }
+  }
+  return lengths;
+}
+
+// The length (mm) of the pixels whose distance is beyond the limit; all of
+// them when there are no distances (nothing to be near).
+double lengthBeyond(const std::vector<float>& lengths_px, const std::vector<float>& distances, double limit,
+                    double px_per_mm) {
+  double sum = 0.0;
+  for (size_t i = 0; i < lengths_px.size(); ++i) {
+    if (distances.empty() || distances[i] > limit) sum += lengths_px[i];
+  }
+  return sum / px_per_mm;
+}
+
 double mean(const std::vector<float>& values) {
   double sum = 0;
   for (float v : values) sum += v;
@@ -122,6 +190,12 @@ double fractionWithin(const std::vector<float>& values, double limit) {
 
 }  // namespace
 
+double centreLineLengthMm(const cv::Mat& centre_line, const FrontView& view) {
+  double sum = 0.0;
+  for (float length : pixelLengths(centre_line)) sum += length;
+  return sum / view.px_per_mm;
+}
+
 DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingImage& drawn,
                                   const FrontView& view, double tolerance_mm) {
   DrawingComparison result;
@@ -134,6 +208,10 @@ DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingIma
       distancesTo(drawn.centre_line, expected.centre_line, view.px_per_mm);
   const std::vector<float> expected_to_drawn =
       distancesTo(expected.centre_line, drawn.centre_line, view.px_per_mm);
+  result.missing_length_mm =
+      lengthBeyond(pixelLengths(expected.centre_line), expected_to_drawn, tolerance_mm, view.px_per_mm);
+  result.extra_length_mm =
+      lengthBeyond(pixelLengths(drawn.centre_line), drawn_to_expected, tolerance_mm, view.px_per_mm);
   if (expected_to_drawn.empty() || drawn_to_expected.empty()) {
     // Nothing drawn, or nothing expected: no distances to speak of; all the
     // ink there is, is spurious.

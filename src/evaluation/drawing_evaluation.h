@@ -42,6 +42,19 @@ struct DrawingImage {
   cv::Mat centre_line;
 };
 
+// The centre line of ink (255 on 0) by Guo-Hall thinning, one pixel wide:
+// the way every DrawingImage made from ink gets its centre line.
+cv::Mat centreLineOf(const cv::Mat& ink);
+
+// The length of a one-pixel centre line, mm: the steps between its
+// neighbouring pixels counted with Vossepoel and Smeulders' weights (0.980
+// px along a row or a column, 1.406 px diagonally, 0.091 px less at every
+// change of direction), under 1 % from a straight line's true length in
+// any direction where the plain 1 and sqrt(2) count is up to 8 % long.
+// Staircase pixels (a row and a column step where one diagonal would do)
+// are thinned out first, as centreLineOf does.
+double centreLineLengthMm(const cv::Mat& centre_line, const FrontView& view);
+
 // The camera picture warped to the front view (grey), from the dot centres
 // in the picture (clockwise from the upper-left).
 cv::Mat warpToFrontView(const cv::Mat& camera_image, const std::array<Eigen::Vector2d, 4>& dot_pixels,
@@ -62,6 +75,13 @@ struct DrawingComparison {
   double p95_distance_mm = 0.0;  // 95th percentile of both directions' distances
   double coverage = 0.0;         // fraction of the expected line with ink within the tolerance
   double spurious_ink = 0.0;     // fraction of the ink farther than the tolerance from any expected line
+  // Lengths along the centre lines (as centreLineLengthMm): of the expected
+  // line with no drawn line within the tolerance (a part left out), and of
+  // the drawn line farther than the tolerance from the expected one (a part
+  // added, e.g. a spur). With nothing drawn, all of the expected line is
+  // missing; with nothing expected, all of the drawn line is extra.
+  double missing_length_mm = 0.0;
+  double extra_length_mm = 0.0;
 };
 
 // Compares a drawing with the expected one; tolerance 1.5 mm by default.
