@@ -1,0 +1,205 @@
+// The expected picture from the input itself: a star outline's reference
+// has the star's own length and shows the planner's spurs as extra length;
+// shapes' and SVGs' references lie on their planned strokes; an image fitted
+// by size is placed where its strokes are.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "evaluation/drawing_evaluation.h"
+#include "evaluation/input_reference_image.h"
+#include "planning/stroke_plan.h"
+
+namespace baxter {
+namespace {
+
+SheetPolylines polylines(const std::vector<Stroke>& strokes) {
+  SheetPolylines paths;
+  for (const Stroke& stroke : strokes) paths.push_back(stroke.points);
+  return paths;
+}
+
+// A five-pointed star outline, drawn in black on white, and its centre
+// line's length (px): ten edges from an outer point to an inner one.
+struct StarImage {
+  std::string path;
+  double length_px = 0.0;
+};
+
+StarImage starImage(int side, double outer_radius, int line_width, const std::string& name) {
+  const double inner_radius = outer_radius * std::cos(2 * M_PI / 5) / std::cos(M_PI / 5);
+  cv::Mat image(side, side, CV_8UC1, cv::Scalar(255));
+  constexpr int kShift = 4;
+  std::vector<cv::Point> points;
+  std::vector<Eigen::Vector2d> exact;
+  for (int k = 0; k < 10; ++k) {
+    const double a = -M_PI / 2 + k * M_PI / 5, radius = k % 2 == 0 ? outer_radius : inner_radius;
+    exact.emplace_back((side - 1) / 2.0 + radius * std::cos(a), (side - 1) / 2.0 + radius * std::sin(a));
+    points.emplace_back(cvRound(exact.back().x() * (1 << kShift)), cvRound(exact.back().y() * (1 << kShift)));
+  }
+  cv::polylines(image, std::vector<std::vector<cv::Point>>{points}, true, cv::Scalar(0), line_width,
+                cv::LINE_8, kShift);
+  StarImage star;
+  star.path = ::testing::TempDir() + "/" + name + ".png";
+  cv::imwrite(star.path, image);
+  for (int k = 0; k < 10; ++k) star.length_px += (exact[(k + 1) % 10] - exact[k]).norm();
+  return star;
+}
+
+TEST(InputReference, AStarOutlinesReferenceHasItsLengthAndShowsThePlannersSpurs) {
+  const double mm_per_px = 0.25;
+  const StarImage star = starImage(800, 340, 10, "star_outline");
+  StrokePlanConfig config;
+  config.metres_per_pixel = mm_per_px / 1000;
+  const StrokePlan plan = planStrokes(star.path, config);
+  ASSERT_TRUE(plan.reference.isImage());
+  const FrontView view;
+  const DrawingImage reference = referenceImage(plan.reference, view);
+  const DrawingImage planned = pathImage(polylines(plan.strokes), view);
+  const double known_mm = star.length_px * mm_per_px;
+  const double reference_mm = centreLineLengthMm(reference.centre_line, view);
+  const double planned_mm = penDownLength(plan.strokes) * 1000;
+  const DrawingComparison c = compareDrawings(reference, planned, view);
+  std::cout << "star: known " << known_mm << " mm, reference centre line " << reference_mm
+            << " mm, planned pen-down " << planned_mm << " mm, planned centre line "
+            << centreLineLengthMm(planned.centre_line, view) << " mm; missing " << c.missing_length_mm
+            << " mm, extra " << c.extra_length_mm << " mm, coverage " << c.coverage << ", chamfer "
+            << c.chamfer_mm << " mm\n";
+  // Thinning pulls the five acute tips back a little (the planner's own
+  // strokes more): the reference is 2.8 % short.
+  EXPECT_NEAR(reference_mm, known_mm, 0.04 * known_mm);
+  // This star's planned strokes keep no spur; they follow the reference.
+  EXPECT_LT(c.extra_length_mm, 1.0);
+  EXPECT_LT(c.missing_length_mm, 0.02 * known_mm);
+
+  // Spurs of 9 mm added by hand at the five points, outwards along each
+  // point's bisector, show as extra length: each but the part still within
+  // the tolerance (1.5 mm) of the reference's tip, which thinning pulls back
+  // from the true point (so that less than the tolerance is near).
+  const double spur_mm = 9.0, outer_radius_mm = 340 * mm_per_px;
+  SheetPolylines spurred = polylines(plan.strokes);
+  for (int k = 0; k < 5; ++k) {
+    const double a = -M_PI / 2 + k * 2 * M_PI / 5;
+    const Eigen::Vector2d out(std::cos(a), std::sin(a));
+    spurred.push_back({outer_radius_mm / 1000 * out, (outer_radius_mm + spur_mm) / 1000 * out});
+  }
+  const DrawingComparison with_spurs = compareDrawings(reference, pathImage(spurred, view), view);
+  const double beyond_mm = 5 * (spur_mm - 1.5);
+  std::cout << "star with spurs: extra " << with_spurs.extra_length_mm << " mm for " << beyond_mm
+            << " mm of spur beyond the tolerance (" << 5 * spur_mm << " mm in all), coverage "
+            << with_spurs.coverage << "\n";
+  EXPECT_GT(with_spurs.extra_length_mm - c.extra_length_mm, 0.97 * beyond_mm);
+  EXPECT_LT(with_spurs.extra_length_mm - c.extra_length_mm, 1.02 * 5 * spur_mm);
+  // What coverage cannot see: every expected pixel is still covered.
+  EXPECT_GT(with_spurs.coverage, 0.98);
+}
+
+TEST(InputReference, ACircleShapesReferenceIsTheTrueCircleOnItsStrokes) {
+  const StrokePlan plan = planStrokes("shape:circle:100", StrokePlanConfig());
+  ASSERT_FALSE(plan.reference.isImage());
+  ASSERT_EQ(plan.reference.paths.size(), 1u);
+  double largest_step = 0, largest_radius_error = 0;
+  const std::vector<Eigen::Vector2d>& points = plan.reference.paths[0].points;
+  for (size_t i = 0; i < points.size(); ++i) {
+    largest_radius_error = std::max(largest_radius_error, std::abs(points[i].norm() - 0.05));
+    if (i > 0) largest_step = std::max(largest_step, (points[i] - points[i - 1]).norm());
+  }
+  EXPECT_LE(largest_step, kReferenceSampleSpacing);
+  EXPECT_LT(largest_radius_error, 1e-12);
+  const FrontView view;
+  const DrawingImage reference = referenceImage(plan.reference, view);
+  const DrawingImage planned = pathImage(polylines(plan.strokes), view);
+  const DrawingComparison c = compareDrawings(reference, planned, view);
+  const double length_mm = centreLineLengthMm(reference.centre_line, view);
+  std::cout << "circle: reference centre line " << length_mm << " mm (pi 100 = " << M_PI * 100
+            << "), missing " << c.missing_length_mm << " mm, extra " << c.extra_length_mm << " mm\n";
+  EXPECT_NEAR(length_mm, M_PI * 100, 0.02 * M_PI * 100);
+  EXPECT_LT(c.missing_length_mm, 0.5);
+  EXPECT_LT(c.extra_length_mm, 0.5);
+}
+
+TEST(InputReference, AnSvgsReferenceIsItsFlattenedPathsOnItsStrokes) {
+  StrokePlanConfig config;
+  config.fit_size = {0.25, 0.2};
+  const StrokePlan plan =
+      planStrokes(std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/svg/shapes.svg", config);
+  ASSERT_FALSE(plan.reference.isImage());
+  EXPECT_EQ(plan.reference.paths.size(), plan.strokes.size());
+  EXPECT_NEAR(penDownLength(plan.reference.paths), penDownLength(plan.strokes), 1e-9);
+  const FrontView view;
+  const DrawingImage reference = referenceImage(plan.reference, view);
+  const DrawingImage planned = pathImage(polylines(plan.strokes), view);
+  const DrawingComparison c = compareDrawings(reference, planned, view);
+  std::cout << "svg: reference centre line " << centreLineLengthMm(reference.centre_line, view)
+            << " mm, pen-down " << penDownLength(plan.strokes) * 1000 << " mm, missing "
+            << c.missing_length_mm << " mm, extra " << c.extra_length_mm << " mm\n";
+  EXPECT_LT(c.missing_length_mm, 0.5);
+  EXPECT_LT(c.extra_length_mm, 0.5);
+}
+
+TEST(InputReference, AnImageFittedBySizeIsPlacedWhereItsStrokesAre) {
+  for (const std::string& path : {std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/images/house.png",
+                                  starImage(600, 200, 7, "star_fitted").path}) {
+    StrokePlanConfig config;
+    config.fit_size = {0.18, 0.12};
+    config.centre = {0.03, -0.02};
+    const StrokePlan plan = planStrokes(path, config);
+    ASSERT_TRUE(plan.reference.isImage());
+    const FrontView view;
+    const DrawingComparison c =
+        compareDrawings(referenceImage(plan.reference, view), pathImage(polylines(plan.strokes), view), view);
+    std::cout << path << ": chamfer reference to planned " << c.chamfer_mm << " mm, p95 " << c.p95_distance_mm
+              << " mm, missing " << c.missing_length_mm << " mm, extra " << c.extra_length_mm << " mm\n";
+    EXPECT_LT(c.chamfer_mm, 0.5) << path;
+  }
+}
+
+// Spurs of known length added to a drawn circle are extra length, a part
+// left out is missing length, each less the tolerance where it leaves the
+// reference.
+TEST(InputReference, SpursAddedByHandAreExtraLengthAndAGapIsMissingLength) {
+  const FrontView view;
+  const StrokePlan plan = planStrokes("shape:circle:120", StrokePlanConfig());
+  const DrawingImage reference = referenceImage(plan.reference, view);
+  SheetPolylines drawn = polylines(plan.reference.paths);
+  const double spur = 0.010, radius = 0.060, tolerance_mm = 1.5;
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Vector2d out(std::cos(k * 2 * M_PI / 5 + 0.3), std::sin(k * 2 * M_PI / 5 + 0.3));
+    drawn.push_back({radius * out, (radius + spur) * out});
+  }
+  const DrawingComparison with_spurs = compareDrawings(reference, pathImage(drawn, view), view, tolerance_mm);
+  const double spurs_beyond_mm = 5 * (spur * 1000 - tolerance_mm);
+  std::cout << "spurs: extra " << with_spurs.extra_length_mm << " mm of " << spurs_beyond_mm
+            << " mm beyond the tolerance, missing " << with_spurs.missing_length_mm << " mm\n";
+  EXPECT_NEAR(with_spurs.extra_length_mm, spurs_beyond_mm, 0.06 * spurs_beyond_mm);
+  EXPECT_LT(with_spurs.missing_length_mm, 0.5);
+
+  // A quarter of the circle left out.
+  SheetPolylines three_quarters(1);
+  for (const Eigen::Vector2d& p : plan.reference.paths[0].points) {
+    if (!(p.x() > 0 && p.y() > 0)) {
+      three_quarters.back().push_back(p);
+    } else if (!three_quarters.back().empty()) {
+      three_quarters.emplace_back();
+    }
+  }
+  const DrawingComparison gap =
+      compareDrawings(reference, pathImage(three_quarters, view), view, tolerance_mm);
+  const double gap_mm = M_PI / 2 * radius * 1000 - 2 * tolerance_mm;
+  std::cout << "gap: missing " << gap.missing_length_mm << " mm of " << gap_mm << " mm, extra "
+            << gap.extra_length_mm << " mm\n";
+  EXPECT_NEAR(gap.missing_length_mm, gap_mm, 0.04 * gap_mm);
+  EXPECT_LT(gap.extra_length_mm, 0.5);
+
+  // Nothing drawn: all of the reference is missing.
+  const DrawingImage nothing = pathImage({}, view);
+  const DrawingComparison empty = compareDrawings(reference, nothing, view, tolerance_mm);
+  EXPECT_NEAR(empty.missing_length_mm, centreLineLengthMm(reference.centre_line, view), 1e-6);
+  EXPECT_EQ(empty.extra_length_mm, 0.0);
+}
+
+}  // namespace
+}  // namespace baxter
