@@ -140,7 +140,14 @@ TEST(InputReference, AnSvgsReferenceIsItsFlattenedPathsOnItsStrokes) {
   EXPECT_LT(c.extra_length_mm, 0.5);
 }
 
+// The centroid of a centre line, mm in the front view.
+Eigen::Vector2d centroidMm(const cv::Mat& line, const FrontView& view) {
+  const cv::Moments m = cv::moments(line, true);
+  return Eigen::Vector2d(m.m10 / m.m00, m.m01 / m.m00) / view.px_per_mm;
+}
+
 TEST(InputReference, AnImageFittedBySizeIsPlacedWhereItsStrokesAre) {
+  const FrontView view;
   for (const std::string& path : {std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/images/house.png",
                                   starImage(600, 200, 7, "star_fitted").path}) {
     StrokePlanConfig config;
@@ -148,12 +155,39 @@ TEST(InputReference, AnImageFittedBySizeIsPlacedWhereItsStrokesAre) {
     config.centre = {0.03, -0.02};
     const StrokePlan plan = planStrokes(path, config);
     ASSERT_TRUE(plan.reference.isImage());
-    const FrontView view;
-    const DrawingComparison c =
-        compareDrawings(referenceImage(plan.reference, view), pathImage(polylines(plan.strokes), view), view);
+    EXPECT_EQ(plan.reference.ink.size(), plan.raster.processed_size);
+    const DrawingImage reference = referenceImage(plan.reference, view);
+    const DrawingImage planned = pathImage(polylines(plan.strokes), view);
+    const DrawingComparison c = compareDrawings(reference, planned, view);
+    const Eigen::Vector2d shift_mm =
+        centroidMm(reference.centre_line, view) - centroidMm(planned.centre_line, view);
     std::cout << path << ": chamfer reference to planned " << c.chamfer_mm << " mm, p95 " << c.p95_distance_mm
-              << " mm, missing " << c.missing_length_mm << " mm, extra " << c.extra_length_mm << " mm\n";
+              << " mm, centroid shift " << shift_mm.transpose() << " mm, missing " << c.missing_length_mm
+              << " mm, extra " << c.extra_length_mm << " mm\n";
     EXPECT_LT(c.chamfer_mm, 0.5) << path;
+    EXPECT_LT(shift_mm.norm(), 0.4) << path;
+
+    // Reduced before thinning, the image's reference (its map undoes the
+    // reduction too) lies on the one at full size, within half a reduced
+    // pixel. At a given scale: a fit would follow the reduced image's
+    // strokes, and what the planner makes of so coarse an image is another
+    // matter.
+    config.fit_size = Eigen::Vector2d::Zero();
+    config.metres_per_pixel = 0.3e-3;
+    const DrawingImage full = referenceImage(planStrokes(path, config).reference, view);
+    config.extraction.max_image_pixels = 150L * 100L;
+    const StrokePlan reduced_plan = planStrokes(path, config);
+    ASSERT_TRUE(reduced_plan.raster.downscaled());
+    const DrawingImage reduced = referenceImage(reduced_plan.reference, view);
+    const DrawingComparison r = compareDrawings(full, reduced, view);
+    const double reduced_px_mm = reduced_plan.reference.sheet_from_pixel(0, 0) * 1000;
+    const Eigen::Vector2d reduced_shift_mm =
+        centroidMm(reduced.centre_line, view) - centroidMm(full.centre_line, view);
+    std::cout << "  reduced to " << reduced_plan.raster.processed_size << " px (" << reduced_px_mm
+              << " mm each): chamfer to the full-size reference " << r.chamfer_mm << " mm, centroid shift "
+              << reduced_shift_mm.transpose() << " mm\n";
+    EXPECT_LT(r.chamfer_mm, 0.5 * reduced_px_mm) << path;
+    EXPECT_LT(reduced_shift_mm.norm(), 0.5 * reduced_px_mm) << path;
   }
 }
 
