@@ -1,7 +1,8 @@
 // The expected picture from the input itself: a star outline's reference
-// has the star's own length and shows the planner's spurs as extra length;
-// shapes' and SVGs' references lie on their planned strokes; an image fitted
-// by size is placed where its strokes are.
+// has the star's own length and shows spurs as extra length (a mitred
+// star's reference runs into its mitres); shapes' and SVGs' references lie
+// on their planned strokes; an image fitted by size is placed where its
+// strokes are; spurs and gaps drawn by hand are extra and missing length.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +50,7 @@ StarImage starImage(int side, double outer_radius, int line_width, const std::st
   return star;
 }
 
-TEST(InputReference, AStarOutlinesReferenceHasItsLengthAndShowsThePlannersSpurs) {
+TEST(InputReference, AStarOutlinesReferenceHasItsLengthAndShowsSpursAsExtraLength) {
   const double mm_per_px = 0.25;
   const StarImage star = starImage(800, 340, 10, "star_outline");
   StrokePlanConfig config;
@@ -95,6 +96,64 @@ TEST(InputReference, AStarOutlinesReferenceHasItsLengthAndShowsThePlannersSpurs)
   EXPECT_LT(with_spurs.extra_length_mm - c.extra_length_mm, 1.02 * 5 * spur_mm);
   // What coverage cannot see: every expected pixel is still covered.
   EXPECT_GT(with_spurs.coverage, 0.98);
+}
+
+// The polygon with every edge moved by distance outwards (negative:
+// inwards), its corners mitred.
+std::vector<Eigen::Vector2d> offsetPolygon(const std::vector<Eigen::Vector2d>& corners, double distance) {
+  const size_t n = corners.size();
+  std::vector<Eigen::Vector2d> moved;
+  for (size_t j = 0; j < n; ++j) {
+    const Eigen::Vector2d a = corners[(j + n - 1) % n], b = corners[j], c = corners[(j + 1) % n];
+    const Eigen::Vector2d t0 = (b - a).normalized(), t1 = (c - b).normalized();
+    const Eigen::Vector2d p0 = a + distance * Eigen::Vector2d(t0.y(), -t0.x());
+    const Eigen::Vector2d p1 = b + distance * Eigen::Vector2d(t1.y(), -t1.x());
+    Eigen::Matrix2d m;
+    m << t0, -t1;
+    moved.push_back(p0 + (m.inverse() * (p1 - p0)).x() * t0);
+  }
+  return moved;
+}
+
+// The reference of an image is its ink's own centre line: a star outline
+// drawn with mitred corners has the mitres' points in it (thinning runs
+// into each), about 7 mm beyond each of the five points for a 7.5 mm line, and
+// strokes that draw them are not extra.
+TEST(InputReference, AMitredStarsReferenceRunsIntoItsMitres) {
+  const int side = 800;
+  const double outer_radius = 340, inner_radius = outer_radius * std::cos(2 * M_PI / 5) / std::cos(M_PI / 5);
+  const double line_width = 30, mm_per_px = 0.25;
+  std::vector<Eigen::Vector2d> corners;
+  double known_px = 0;
+  for (int k = 0; k < 10; ++k) {
+    const double a = -M_PI / 2 + k * M_PI / 5, radius = k % 2 == 0 ? outer_radius : inner_radius;
+    corners.emplace_back((side - 1) / 2.0 + radius * std::cos(a), (side - 1) / 2.0 + radius * std::sin(a));
+  }
+  for (int k = 0; k < 10; ++k) known_px += (corners[(k + 1) % 10] - corners[k]).norm();
+  cv::Mat image(side, side, CV_8UC1, cv::Scalar(255));
+  for (const double sign : {1.0, -1.0}) {
+    std::vector<cv::Point> points;
+    for (const Eigen::Vector2d& p : offsetPolygon(corners, sign * line_width / 2))
+      points.emplace_back(cvRound(p.x() * 16), cvRound(p.y() * 16));
+    cv::fillPoly(image, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(sign > 0 ? 0 : 255),
+                 cv::LINE_8, 4);
+  }
+  const std::string path = ::testing::TempDir() + "/star_mitred.png";
+  cv::imwrite(path, image);
+  StrokePlanConfig config;
+  config.metres_per_pixel = mm_per_px / 1000;
+  const StrokePlan plan = planStrokes(path, config);
+  const FrontView view;
+  const DrawingImage reference = referenceImage(plan.reference, view);
+  const DrawingComparison c = compareDrawings(reference, pathImage(polylines(plan.strokes), view), view);
+  const double known_mm = known_px * mm_per_px,
+               reference_mm = centreLineLengthMm(reference.centre_line, view);
+  std::cout << "mitred star: known " << known_mm << " mm, reference centre line " << reference_mm
+            << " mm, planned pen-down " << penDownLength(plan.strokes) * 1000 << " mm; missing "
+            << c.missing_length_mm << " mm, extra " << c.extra_length_mm << " mm\n";
+  EXPECT_GT(reference_mm - known_mm, 5 * 4.0);
+  EXPECT_LT(c.extra_length_mm, 1.0);
+  EXPECT_LT(c.missing_length_mm, 1.0);
 }
 
 TEST(InputReference, ACircleShapesReferenceIsTheTrueCircleOnItsStrokes) {
