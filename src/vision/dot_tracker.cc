@@ -82,6 +82,7 @@ bool DotTracker::searchWholeImage() {
   reference.setEllipsoidShapePrecision(config_.ellipsoid_shape_precision);
   reference.setGrayLevelPrecision(0.8);
   std::list<vpDot2> found;
+  candidates_.clear();
   try {
     reference.searchDotsInArea(r.image, 0, 0, r.image.getWidth(), r.image.getHeight(), found);
   } catch (const vpException& e) {
@@ -89,6 +90,8 @@ bool DotTracker::searchWholeImage() {
     return false;
   }
   std::vector<vpDot2> candidates(found.begin(), found.end());
+  for (const vpDot2& candidate : candidates)
+    candidates_.emplace_back(candidate.getCog().get_u(), candidate.getCog().get_v());
   if (candidates.size() < 4) {
     problem_ = "found " + std::to_string(candidates.size()) + " of the 4 dots";
     return false;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace baxter {
 
@@ -39,6 +40,10 @@ class DotTracker {
   bool tracking() const { return tracked_ == 4; }
   // Why the last picture did not give four dots, for error messages.
   const std::string& lastProblem() const { return problem_; }
+  // The centres in pixels of every dot-like blob the last whole-picture
+  // search found (fewer or more than four when it failed), to show what
+  // the search saw.
+  const std::vector<Eigen::Vector2d>& candidates() const { return candidates_; }
   // Forgets the dots: the next picture is searched whole.
   void reset();
 
@@ -50,6 +55,7 @@ class DotTracker {
   std::unique_ptr<Impl> impl_;
   DotTrackerConfig config_;
   std::array<Eigen::Vector2d, 4> dots_;
+  std::vector<Eigen::Vector2d> candidates_;
   int tracked_ = 0;
   std::string problem_;
 };

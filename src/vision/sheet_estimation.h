@@ -5,6 +5,10 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "backend/robot_backend.h"
 #include "model/arm_chain.h"
@@ -30,11 +34,23 @@ struct SheetEstimate {
   int frames = 0;                                         // pictures grabbed
   std::array<Eigen::Vector2d, 4> dot_pixels{};            // in the last picture
   CameraFrame last_frame;
+  // px: the dot-like blobs of the last whole-picture search that did not
+  // give the four dots (empty when the dots were found).
+  std::vector<Eigen::Vector2d> dot_candidates;
+};
+
+// The dots were not found: what the camera saw is kept (seen.last_frame,
+// the last picture; seen.dot_candidates, what the search found in it;
+// seen.frames), the pose is not.
+struct SheetNotFound : std::runtime_error {
+  SheetNotFound(const std::string& message, SheetEstimate seen_so_far)
+      : std::runtime_error(message), seen(std::move(seen_so_far)) {}
+  SheetEstimate seen;
 };
 
 // Estimates the sheet pose, holding both arms where they are meanwhile.
 // camera_chain is the left arm's chain to its hand camera frame. Throws
-// std::runtime_error saying what was seen when the dots cannot be found.
+// SheetNotFound saying what was seen when the dots cannot be found.
 SheetEstimate estimateSheetPose(RobotBackend& robot, const ArmChain& camera_chain, const SheetConfig& sheet,
                                 const SheetEstimationConfig& config = {});
 
