@@ -99,6 +99,25 @@ TEST_F(ReliabilityTest, AResultReplacesOnlyAnEarlierResultAndKeepsItAsPrevious) 
   EXPECT_NE(read(out / kResultMarker).find("interrupted"), std::string::npos);
 }
 
+TEST_F(ReliabilityTest, AFolderMarkedBeforeItsLastFileKeepsItsStateUnlessItChanges) {
+  const fs::path out = root_ / "out";
+  {
+    ResultFolder failed(out.string());
+    failed.mark(ResultState::kFailed);
+    EXPECT_NE(read(fs::path(failed.path()) / kResultMarker).find("failed"), std::string::npos);
+    write(fs::path(failed.path()) / "metrics.json", "last");
+    failed.finish(ResultState::kFailed);
+  }
+  EXPECT_NE(read(out / kResultMarker).find("failed"), std::string::npos);
+  EXPECT_TRUE(isResultFolder(out.string()));
+  {
+    ResultFolder changed(out.string());
+    changed.mark(ResultState::kComplete);
+    changed.finish(ResultState::kInterrupted);  // a stop request while writing
+  }
+  EXPECT_NE(read(out / kResultMarker).find("interrupted"), std::string::npos);
+}
+
 TEST_F(ReliabilityTest, AResultOfAnEarlierVersionIsStillOurs) {
   const fs::path old = root_ / "old";
   fs::create_directories(old);

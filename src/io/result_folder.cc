@@ -25,6 +25,8 @@ const char* stateName(ResultState state) {
       return "stopped";
     case ResultState::kInterrupted:
       return "interrupted";
+    case ResultState::kFailed:
+      return "failed";
   }
   return "complete";
 }
@@ -166,13 +168,19 @@ ResultFolder::~ResultFolder() {
   fs::remove_all(partial_, error);
 }
 
+void ResultFolder::mark(ResultState state) {
+  writeMarker(partial_, stateName(state));
+  marked_ = true;
+  marked_state_ = state;
+}
+
 void ResultFolder::finish(ResultState state) {
   const fs::path target(target_);
   // Checked again: another program may have put something there meanwhile.
   checkReplaceable(target, target_);
   const fs::path previous = parentOf(target) / (target.filename().string() + ".previous");
   checkReplaceable(previous, previous.string());
-  writeMarker(partial_, stateName(state));
+  if (!marked_ || marked_state_ != state) mark(state);
   std::error_code error;
   if (fs::exists(fs::symlink_status(target, error))) {
     fs::remove_all(previous, error);

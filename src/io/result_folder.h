@@ -12,8 +12,11 @@ namespace baxter {
 // The marker file's name inside every result folder.
 extern const char* const kResultMarker;
 
-// How a result ended, as its marker file says.
-enum class ResultState { kComplete, kStopped, kInterrupted };
+// How a result ended, as its marker file says: complete (done, whatever its
+// judgement), stopped (a safe stop or a robot fault ended it early), failed
+// (it could not start or could not be judged: the dots not found, the
+// drawing out of reach), interrupted (Ctrl-C, SIGTERM).
+enum class ResultState { kComplete, kStopped, kInterrupted, kFailed };
 
 // A result folder being written. Construction checks the target and makes
 // the partial folder; finish() puts it in place; destruction without
@@ -34,14 +37,22 @@ class ResultFolder {
   // Where the result will be (the normalised target).
   const std::string& target() const { return target_; }
 
-  // Marks the partial folder with state and puts it in place of the target;
-  // an earlier result moves to target.previous. Throws naming the target.
+  // Writes the marker's final state into the partial folder now, so that
+  // the files written after it are the folder's last. Throws naming the
+  // folder.
+  void mark(ResultState state);
+
+  // Marks the partial folder with state (unless mark() already did) and
+  // puts it in place of the target; an earlier result moves to
+  // target.previous. Throws naming the target.
   void finish(ResultState state = ResultState::kComplete);
 
  private:
   std::string target_;
   std::string partial_;
   bool finished_ = false;
+  bool marked_ = false;
+  ResultState marked_state_ = ResultState::kComplete;
 };
 
 // Checks, before any work, that target could become a result folder (the
