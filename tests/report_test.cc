@@ -4,6 +4,8 @@
 // plots' column numbers taken from them.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +19,7 @@
 #include "report/drawing_report.h"
 #include "report/metric_table.h"
 #include "report/plot_script.h"
+#include "report/report_html.h"
 #include "report/run_log.h"
 #include "scenario/scenario.h"
 #include "session/drawing_run.h"
@@ -293,6 +296,93 @@ TEST(CompareStatistics, MeanStdAndTheThesisValues) {
   EXPECT_EQ(thesisMatchValues("circle_slow", "velocity").expected_planned, "0.98 ± 0.56");
   EXPECT_EQ(thesisMatchValues("smiley", "torque").expected_drawn, "5.49");
   EXPECT_EQ(thesisMatchValues("smiley", "impedance").expected_drawn, "");
+}
+
+TEST(FailedRunReport, ItsHeadingSaysFailedWhatAndWhyAndAPassedOneSaysPassed) {
+  const Scenario scenario = scenarioOf("name: x\n");
+  RunContext context;
+  context.scenario = &scenario;
+  nlohmann::json failed = {{"completed", false},
+                           {"passed", false},
+                           {"failure", "sheet_not_found"},
+                           {"stop_reason", "the sheet's four dots were not found in 40 hand camera pictures"},
+                           {"versions", nlohmann::json::object()}};
+  const std::string page =
+      reportHtml(failed, context, "nothing was drawn", {{"camera_before.png", "Camera before"}});
+  EXPECT_NE(page.find("<h2 class='failed'>FAILED: the hand camera did not find the sheet&#39;s four dots"),
+            std::string::npos)
+      << page;
+  EXPECT_NE(page.find("dots were not found in 40 hand camera pictures"), std::string::npos);
+  EXPECT_NE(page.find("camera_before.png"), std::string::npos);
+  EXPECT_EQ(page.find("drawn.png"), std::string::npos) << "a picture that was not taken is not shown";
+  EXPECT_EQ(page.find("PASSED"), std::string::npos);
+  // A drawing that missed a bound is no pass either.
+  nlohmann::json missed = {{"completed", true},
+                           {"passed", false},
+                           {"failure", "bounds_missed"},
+                           {"bounds_missed", {"coverage 0.5 below 0.9"}},
+                           {"versions", nlohmann::json::object()}};
+  const std::string missed_page = reportHtml(missed, context, "", {});
+  EXPECT_NE(missed_page.find("FAILED: the drawing missed its bounds"), std::string::npos);
+  EXPECT_NE(missed_page.find("coverage 0.5 below 0.9"), std::string::npos);
+  nlohmann::json passed = {{"completed", true}, {"passed", true}, {"versions", nlohmann::json::object()}};
+  const std::string passed_page = reportHtml(passed, context, "", {});
+  EXPECT_NE(passed_page.find("PASSED"), std::string::npos);
+  EXPECT_EQ(passed_page.find("FAILED"), std::string::npos);
+}
+
+TEST(FailedRunReport, TheFailureNamesEachWayARunEndsShortOfAPass) {
+  SessionResult session;
+  session.completed = true;
+  EXPECT_EQ(failureOf(session, {}), "");
+  EXPECT_EQ(failureOf(session, {"coverage"}), "bounds_missed");
+  session.completed = false;
+  EXPECT_EQ(failureOf(session, {}), "safe_stop");
+  session.robot_fault = true;
+  EXPECT_EQ(failureOf(session, {}), "robot_fault");
+  session.interrupted_by = SIGINT;
+  EXPECT_EQ(failureOf(session, {}), "interrupted");
+  session.failure = SessionFailure::kOutOfReach;
+  EXPECT_EQ(failureOf(session, {}), "out_of_reach");
+  for (SessionFailure failure :
+       {SessionFailure::kSheetNotFound, SessionFailure::kOutOfReach, SessionFailure::kNoFinalPicture}) {
+    const MetricInfo* info = findMetric("failure");
+    ASSERT_NE(info, nullptr);
+    EXPECT_NE(std::string(info->meaning).find(failureName(failure)), std::string::npos)
+        << failureName(failure);
+  }
+}
+
+TEST(FailedRunReport, TheDotSearchViewMarksWhatTheSearchFound) {
+  SheetEstimate seen;
+  seen.frames = 40;
+  seen.last_frame.image = cv::Mat(200, 300, CV_8UC3, cv::Scalar(90, 90, 90));
+  seen.dot_candidates = {Eigen::Vector2d(100, 120), Eigen::Vector2d(250, 150)};
+  const cv::Mat view = dotSearchPicture(seen, false);
+  // The picture under a caption band, nothing of it covered.
+  ASSERT_EQ(view.cols, seen.last_frame.image.cols);
+  const int band = view.rows - seen.last_frame.image.rows;
+  EXPECT_GT(band, 10);
+  EXPECT_EQ(view.at<cv::Vec3b>(band, 0), cv::Vec3b(90, 90, 90));
+  // A red ring around each blob, the blob's own pixel left as it was.
+  for (const Eigen::Vector2d& p : seen.dot_candidates) {
+    const cv::Vec3b ring = view.at<cv::Vec3b>(static_cast<int>(p.y()) + band, static_cast<int>(p.x()) + 12);
+    EXPECT_GT(ring[2], 200) << "no red mark at " << p.transpose();
+    EXPECT_LT(ring[1], 60);
+    EXPECT_EQ(view.at<cv::Vec3b>(static_cast<int>(p.y()) + band, static_cast<int>(p.x())),
+              cv::Vec3b(90, 90, 90));
+  }
+  EXPECT_EQ(seen.last_frame.image.at<cv::Vec3b>(120, 112), cv::Vec3b(90, 90, 90))
+      << "the picture was drawn on";
+  // Found: the four dots in green.
+  SheetEstimate found = seen;
+  found.dot_pixels = {Eigen::Vector2d(50, 50), Eigen::Vector2d(250, 50), Eigen::Vector2d(250, 170),
+                      Eigen::Vector2d(50, 170)};
+  const cv::Mat dots = dotSearchPicture(found, true);
+  const cv::Vec3b ring = dots.at<cv::Vec3b>(170 + band, 62);
+  EXPECT_GT(ring[1], 150);
+  EXPECT_LT(ring[2], 60);
+  EXPECT_TRUE(dotSearchPicture(SheetEstimate{}, false).empty());
 }
 
 }  // namespace

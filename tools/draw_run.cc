@@ -1,6 +1,7 @@
 #include "draw_run.h"
 
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +31,31 @@ namespace {
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Seconds since this process started, by its start time in /proc/self/stat
+// (clock ticks of the boot-time clock), so that the wall time includes
+// loading the program and its libraries; secondsSince(fallback) when that
+// cannot be read.
+double secondsSinceProcessStart(Clock::time_point fallback) {
+  const double since_fallback = secondsSince(fallback);
+  std::ifstream in("/proc/self/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t name_end = stat.rfind(')');
+  timespec now{};
+  const long ticks_per_second = sysconf(_SC_CLK_TCK);
+  if (name_end == std::string::npos || ticks_per_second <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
+    return since_fallback;
+  std::istringstream fields(stat.substr(name_end + 1));
+  std::string field;
+  for (int i = 3; i < 22 && fields >> field;) ++i;  // fields 3 to 21: state ... itrealvalue
+  unsigned long long start_ticks = 0;
+  if (!(fields >> start_ticks)) return since_fallback;
+  const double seconds = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 -
+                         static_cast<double>(start_ticks) / static_cast<double>(ticks_per_second);
+  // A clock that disagrees with the program's own (another time namespace)
+  // is not trusted.
+  return seconds >= since_fallback && seconds < since_fallback + 600 ? seconds : since_fallback;
 }
 
 // One line of progress on a terminal, redrawn in place; elsewhere a line
@@ -83,6 +109,7 @@ std::string general(std::optional<double> value) {
 
 ResultState resultState(const SessionResult& session) {
   if (session.interrupted_by != 0 || interruptRequested()) return ResultState::kInterrupted;
+  if (session.failure != SessionFailure::kNone) return ResultState::kFailed;
   return session.completed ? ResultState::kComplete : ResultState::kStopped;
 }
 
@@ -109,6 +136,9 @@ std::string outcomeLine(const RunOutcome& outcome) {
   const nlohmann::json& m = outcome.metrics;
   std::ostringstream line;
   line << outcome.out_dir << "/report.html: ";
+  if (!m.value("failure", std::string()).empty()) {
+    line << "FAILED (" << m.value("failure", std::string()) << "), ";
+  }
   if (metric(m, "chamfer_mm")) {
     line << "chamfer " << fixed(metric(m, "chamfer_mm"), 2) << " mm, coverage "
          << fixed(metric(m, "coverage"), 3) << ", match " << general(metric(m, "match_expected_drawn"))
@@ -133,6 +163,8 @@ RunOutcome runScenario(const RunOptions& options) {
   const std::string target = checkResultTarget(options.out_dir);
   std::map<std::string, double> phases;
   auto lap = Clock::now();
+  // Starting the program, loading its libraries and the scenario.
+  phases["start"] = secondsSinceProcessStart(wall_start);
   auto mark = [&](const std::string& phase) {
     phases[phase] = secondsSince(lap);
     lap = Clock::now();
@@ -179,19 +211,28 @@ RunOutcome runScenario(const RunOptions& options) {
     throw;
   }
   // The backend is closed here (a bag is complete before it moves).
+  mark("close_backend");
   const bool passed = run.passed();
   outcome.metrics = std::move(run.metrics);
   outcome.violations = std::move(run.violations);
   if (run.session.interrupted_by) outcome.metrics["interrupt_signal"] = run.session.interrupted_by;
   for (const auto& [phase, seconds] : phases) outcome.metrics["wall_time_breakdown_s"][phase] = seconds;
   outcome.metrics["passed"] = passed;
+  if (!passed) outcome.metrics["failure"] = failureOf(run.session, outcome.violations);
   if (!outcome.violations.empty()) outcome.metrics["bounds_missed"] = outcome.violations;
   run.context.versions = libraryVersions();
   run.context.extra_files = files;
   outcome.metrics["versions"] = run.context.versions;
   ResultFolder folder(target);
-  stampWallTime(outcome.metrics, secondsSince(wall_start));
-  writeRunOutputs(folder.path(), run.session, outcome.metrics, run.context);
+  folder.mark(resultState(run.session));  // before metrics.json, the last file
+  const auto writing_start = Clock::now();
+  // The whole run, from the program's start to the last file's first byte.
+  auto stamp = [&](nlohmann::json& metrics) {
+    metrics["wall_time_breakdown_s"]["write_results"] = secondsSince(writing_start);
+    stampWallTime(metrics, secondsSinceProcessStart(wall_start));
+  };
+  outcome.metrics =
+      writeRunOutputs(folder.path(), run.session, std::move(outcome.metrics), run.context, stamp);
   folder.finish(resultState(run.session));
   outcome.out_dir = target;
   return outcome;
@@ -223,12 +264,15 @@ RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir
   for (const auto& [topic, count] : record.topic_counts) counts[topic] = count;
   outcome.metrics["recorded_messages"] = counts;
   outcome.violations = boundViolations(outcome.metrics, scenario);
-  outcome.metrics["passed"] = record.result.completed && outcome.violations.empty();
+  const bool passed = record.result.completed && outcome.violations.empty();
+  outcome.metrics["passed"] = passed;
+  if (!passed) outcome.metrics["failure"] = failureOf(record.result, outcome.violations);
   if (!outcome.violations.empty()) outcome.metrics["bounds_missed"] = outcome.violations;
-  outcome.metrics["report_wall_time_s"] = secondsSince(wall_start);
   outcome.metrics["wall_time_s"] = record.result.session_time_s;
   ResultFolder folder(target);
-  writeRunOutputs(folder.path(), record.result, outcome.metrics, context);
+  folder.mark(resultState(record.result));
+  auto stamp = [&](nlohmann::json& metrics) { metrics["report_wall_time_s"] = secondsSince(wall_start); };
+  outcome.metrics = writeRunOutputs(folder.path(), record.result, std::move(outcome.metrics), context, stamp);
   folder.finish(resultState(record.result));
   outcome.out_dir = target;
   return outcome;

@@ -1,10 +1,13 @@
 #include "report/drawing_report.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "io/child_process.h"
 #include "io/interrupt.h"
@@ -33,28 +36,89 @@ cv::Mat onPaper(const cv::Mat& ink) {
 
 }  // namespace
 
-void writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
-                     const RunContext& context) {
+cv::Mat dotSearchPicture(const SheetEstimate& sheet, bool found) {
+  const cv::Mat& image = sheet.last_frame.image;
+  if (image.empty()) return {};
+  cv::Mat colour;
+  if (image.channels() == 1)
+    cv::cvtColor(image, colour, cv::COLOR_GRAY2BGR);
+  else
+    colour = image.clone();
+  // A picture too dark to see in (an exposure the dots were lost in) is
+  // stretched to the full grey range, and says so.
+  const bool brightened = cv::mean(colour)[0] + cv::mean(colour)[1] + cv::mean(colour)[2] < 3 * 40.0;
+  if (brightened) cv::normalize(colour, colour, 0, 255, cv::NORM_MINMAX);
+  // The caption goes on a band above the picture, covering none of it.
+  constexpr int kBand = 24;
+  cv::Mat picture;
+  cv::copyMakeBorder(colour, picture, kBand, 0, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+  const cv::Scalar green(0, 200, 0), red(0, 0, 255);
+  auto at = [](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())) + kBand);
+  };
+  std::string caption;
+  if (found) {
+    for (size_t i = 0; i < sheet.dot_pixels.size(); ++i) {
+      cv::circle(picture, at(sheet.dot_pixels[i]), 12, green, 2, cv::LINE_AA);
+      cv::putText(picture, std::to_string(i + 1), at(sheet.dot_pixels[i]) + cv::Point(14, -8),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+    }
+    caption = "the 4 dots found, in their order";
+  } else {
+    for (const Eigen::Vector2d& candidate : sheet.dot_candidates)
+      cv::circle(picture, at(candidate), 12, red, 2, cv::LINE_AA);
+    caption = "not found: " + std::to_string(sheet.dot_candidates.size()) + " dot-like blob" +
+              (sheet.dot_candidates.size() == 1 ? "" : "s") + " in picture " + std::to_string(sheet.frames) +
+              " of " + std::to_string(sheet.frames);
+  }
+  if (brightened) caption += " (brightened)";
+  cv::putText(picture, caption, cv::Point(6, kBand - 7), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              found ? green : cv::Scalar(80, 80, 255), 1, cv::LINE_AA);
+  return picture;
+}
+
+nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
+                               const RunContext& context, const std::function<void(nlohmann::json&)>& stamp) {
   const fs::path partial(folder);
-  writePicture(partial / "expected.png", onPaper(result.expected.ink));
-  writePicture(partial / "planned.png", onPaper(result.planned.ink));
-  writePicture(partial / "drawn.png", onPaper(result.drawn.ink));
-  writePicture(partial / "drawn_front_view.png", result.drawn_front_view);
-  writePicture(partial / "camera_before.png", result.camera_before.image);
-  writePicture(partial / "camera_after.png", result.camera_after.image);
+  // The pictures there are, with their captions in the report.
+  std::vector<std::pair<std::string, std::string>> pictures;
+  auto picture = [&](const std::string& file, const cv::Mat& image, const std::string& caption) {
+    if (image.empty()) return;
+    writePicture(partial / file, image);
+    if (!caption.empty()) pictures.emplace_back(file, caption);
+  };
+  const bool drew = !result.log.empty();
+  picture("expected.png", onPaper(result.expected.ink), "Expected");
+  if (drew) picture("planned.png", onPaper(result.planned.ink), "Planned (measured pen tip)");
+  picture("drawn.png", onPaper(result.drawn.ink), "Drawn (camera)");
+  picture("drawn_front_view.png", result.drawn_front_view, "");
+  picture("camera_before.png", result.camera_before.image, "Camera before");
+  picture("camera_after.png", result.camera_after.image, "Camera after");
+  // A recording of a search that failed has no dots to show.
+  const bool dots_found = result.failure != SessionFailure::kSheetNotFound &&
+                          std::any_of(result.sheet.dot_pixels.begin(), result.sheet.dot_pixels.end(),
+                                      [](const Eigen::Vector2d& p) { return !p.isZero(); });
+  if (dots_found || result.failure == SessionFailure::kSheetNotFound) {
+    picture("dot_search.png", dotSearchPicture(result.sheet, dots_found),
+            dots_found ? "Dot search (the dots found)" : "Dot search (what the search found)");
+  }
   if (!context.strokes_svg.empty())
     writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
   writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
   writeLogCsv((partial / "log.csv").string(), result.log, result.sheet.rMo);
-  // The plots need no more points than they have pixels across.
-  writeLogCsv((partial / "plot_data.csv").string(), result.log, result.sheet.rMo,
-              std::max<size_t>(1, result.log.size() / 1500));
-  ForceBand band;
-  band.min = metrics["pen_force_band_n"][0].get<double>();
-  band.max = metrics["pen_force_band_n"][1].get<double>();
-  writeTextFileAtomically((partial / "plots.gp").string(), plotScript(band));
   std::string plots_missing;
-  if (interruptRequested()) {
+  if (drew) {
+    // The plots need no more points than they have pixels across.
+    writeLogCsv((partial / "plot_data.csv").string(), result.log, result.sheet.rMo,
+                std::max<size_t>(1, result.log.size() / 1500));
+    ForceBand band;
+    band.min = metrics["pen_force_band_n"][0].get<double>();
+    band.max = metrics["pen_force_band_n"][1].get<double>();
+    writeTextFileAtomically((partial / "plots.gp").string(), plotScript(band));
+  }
+  if (!drew) {
+    plots_missing = "nothing was drawn";
+  } else if (interruptRequested()) {
     plots_missing = "the run was interrupted";
   } else {
     // An argument vector, never a shell: the folder's name is only data.
@@ -73,8 +137,9 @@ void writeRunOutputs(const std::string& folder, const SessionResult& result, nlo
     metrics["interrupted"] = true;
     metrics["interrupt_signal"] = interruptSignal();
   }
-  writeTextFileAtomically((partial / "metrics.json").string(), metrics.dump(2) + "\n");
-  writeTextFileAtomically((partial / "report.html").string(), reportHtml(metrics, context, plots_missing));
+  if (stamp) stamp(metrics);
+  writeTextFileAtomically((partial / "report.html").string(),
+                          reportHtml(metrics, context, plots_missing, pictures));
   std::error_code error;
   for (const auto& [name, source] : context.extra_files) {
     fs::rename(source, partial / name, error);
@@ -86,6 +151,10 @@ void writeRunOutputs(const std::string& folder, const SessionResult& result, nlo
       fs::remove(source, error);
     }
   }
+  // Last, so that its figures (the wall time) cover everything written.
+  if (stamp) stamp(metrics);
+  writeTextFileAtomically((partial / "metrics.json").string(), metrics.dump(2) + "\n");
+  return metrics;
 }
 
 }  // namespace baxter

@@ -5,7 +5,9 @@
 // (report/plot_script.h) and the page (report/report_html.h).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "report/drawing_metrics.h"
@@ -15,13 +17,26 @@
 
 namespace baxter {
 
-// Writes expected.png, planned.png, drawn.png, camera_before.png,
-// camera_after.png, strokes.svg, log.csv, the plots (gnuplot, started
-// without a shell), metrics.json, scenario.yaml and report.html into folder
-// (an existing folder, the partial folder of a ResultFolder); a stop asked
-// for while writing is noted in metrics.json. Throws naming the file that
-// cannot be written.
-void writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
-                     const RunContext& context);
+// The dot search's view: the sheet estimate's last hand camera picture
+// (stretched to the full grey range when too dark to see) with the four
+// dots found marked and numbered in their order (green), or, when the
+// search did not find them (found false), every dot-like blob it found
+// (red), under a line saying which. Empty when there is no picture.
+cv::Mat dotSearchPicture(const SheetEstimate& sheet, bool found);
+
+// Writes the pictures that exist (expected.png, planned.png, drawn.png,
+// drawn_front_view.png, camera_before.png, camera_after.png,
+// dot_search.png), strokes.svg, scenario.yaml, log.csv, the plots (gnuplot,
+// started without a shell; none when nothing was drawn), report.html, the
+// context's extra files and, last, metrics.json into folder (an existing
+// folder, the partial folder of a ResultFolder). stamp, when given, is
+// called on the metrics just before report.html and again just before
+// metrics.json, for figures that must cover the writing (the wall time). A
+// stop asked for while writing is noted in metrics.json. Returns the
+// metrics as metrics.json has them. Throws naming the file that cannot be
+// written.
+nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
+                               const RunContext& context,
+                               const std::function<void(nlohmann::json&)>& stamp = {});
 
 }  // namespace baxter

@@ -52,6 +52,9 @@ std::vector<MetricInfo> buildTable() {
       Row("interrupted", "", "a stop request (Ctrl-C, SIGTERM) ended the run where it was"),
       Row("interrupt_signal", "", "the signal that stopped the run (only when one did)"),
       Row("passed", "", "completed and every bound met"),
+      Row("failure", "",
+          "what failed (only when the run did not pass): sheet_not_found, out_of_reach, no_final_picture, "
+          "interrupted, robot_fault, safe_stop or bounds_missed; stop_reason or bounds_missed says why"),
       Row("bounds_missed", "", "the bounds the drawing missed, as text (only when it missed one)"),
       Row("backend", "", "the robot the drawing was made on"),
       // The drawing against the expected one.
@@ -121,7 +124,10 @@ std::vector<MetricInfo> buildTable() {
       // Time.
       Row("drawing_time_s", "s", "robot time spent following the trajectory").bound().compare(),
       Row("sim_time_s", "s", "robot time of the whole session"),
-      Row("wall_time_s", "s", "wall-clock time of the whole run"),
+      Row("wall_time_s", "s",
+          "wall-clock time of the whole run, from the program's start to just before metrics.json, the last "
+          "file, was written (report.html shows it as it was just before the page; rebuilt from a recording, "
+          "the session's own)"),
       Row("real_time_factor", "", "robot time over wall-clock time").higher(),
       Row("wall_time_breakdown_s", "s", "wall-clock time of each phase of the program"),
       Row("versions", "", "the libraries' versions"),

@@ -28,31 +28,64 @@ std::string htmlEscape(const std::string& text) {
   return out;
 }
 
+namespace {
+
+// What failed, as a heading says it.
+std::string failureHeading(const std::string& failure) {
+  static const std::vector<std::pair<std::string, std::string>> kHeadings = {
+      {"sheet_not_found", "the hand camera did not find the sheet's four dots; nothing was drawn"},
+      {"out_of_reach", "the drawing is out of the right arm's reach; nothing was drawn"},
+      {"no_final_picture", "the hand camera gave no picture of the drawing; it could not be judged"},
+      {"interrupted", "the run was interrupted"},
+      {"robot_fault", "the robot was stopped"},
+      {"safe_stop", "the controller stopped the drawing"},
+      {"bounds_missed", "the drawing missed its bounds"}};
+  for (const auto& [name, heading] : kHeadings) {
+    if (name == failure) return heading;
+  }
+  return failure.empty() ? "the drawing did not pass" : failure;
+}
+
+}  // namespace
+
 std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
-                       const std::string& plots_missing) {
+                       const std::string& plots_missing,
+                       const std::vector<std::pair<std::string, std::string>>& pictures) {
   std::ostringstream h;
   const std::string name = context.scenario ? context.scenario->name : "drawing";
   h << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << htmlEscape(name) << "</title>\n"
     << "<style>body{font-family:sans-serif;margin:2em;max-width:1400px}img{max-width:100%;border:1px solid "
        "#ccc}"
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
-       ".grid{display:grid;grid-template-columns:repeat(3,1fr);gap:1em}figure{margin:0}</style></"
-       "head><body>\n";
+       ".grid{display:grid;grid-template-columns:repeat(3,1fr);gap:1em}figure{margin:0}"
+       ".failed{color:#fff;background:#b00020;padding:.3em .6em}.passed{color:#fff;background:#1b7a2e;"
+       "padding:.3em .6em}</style></head><body>\n";
   h << "<h1>" << htmlEscape(name) << "</h1>\n";
   if (context.scenario && !context.scenario->description.empty()) {
     h << "<p>" << htmlEscape(context.scenario->description) << "</p>\n";
   }
-  if (!metrics.value("completed", true)) {
-    h << "<p><b>Stopped early:</b> " << htmlEscape(metrics.value("stop_reason", std::string())) << "</p>\n";
+  const bool completed = metrics.value("completed", false);
+  if (metrics.value("passed", completed)) {
+    h << "<h2 class='passed'>PASSED</h2>\n";
+  } else {
+    h << "<h2 class='failed'>FAILED: " << htmlEscape(failureHeading(metrics.value("failure", std::string())))
+      << "</h2>\n";
+    if (!completed)
+      h << "<p><b>Why:</b> " << htmlEscape(metrics.value("stop_reason", std::string("stopped early")))
+        << "</p>\n";
+    if (metrics.contains("bounds_missed")) {
+      h << "<ul>\n";
+      for (const auto& missed : metrics["bounds_missed"]) {
+        h << "<li>bound missed: "
+          << htmlEscape(missed.is_string() ? missed.get<std::string>() : missed.dump()) << "</li>\n";
+      }
+      h << "</ul>\n";
+    }
   }
   h << "<div class='grid'>\n";
-  for (const auto& [file, caption] :
-       std::vector<std::pair<std::string, std::string>>{{"expected.png", "Expected"},
-                                                        {"planned.png", "Planned (measured pen tip)"},
-                                                        {"drawn.png", "Drawn (camera)"},
-                                                        {"camera_before.png", "Camera before"},
-                                                        {"camera_after.png", "Camera after"}}) {
-    h << "<figure><img src='" << file << "'><figcaption>" << caption << "</figcaption></figure>\n";
+  for (const auto& [file, caption] : pictures) {
+    h << "<figure><a href='" << htmlEscape(file) << "'><img src='" << htmlEscape(file) << "'></a><figcaption>"
+      << htmlEscape(caption) << "</figcaption></figure>\n";
   }
   h << "</div>\n<h2>Metrics</h2>\n<table>\n";
   for (const auto& [key, value] : metrics.items()) {

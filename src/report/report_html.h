@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "report/drawing_metrics.h"
 
@@ -11,9 +13,12 @@ namespace baxter {
 // Text made safe inside HTML, in text and in quoted attributes.
 std::string htmlEscape(const std::string& text);
 
-// The report: the pictures, every metric with its meaning from the metric
-// table, the plots (or why there are none: plots_missing) and the versions.
+// The report: whether the drawing passed (a FAILED heading saying what
+// failed and why when it did not), the pictures (file, caption), every
+// metric with its meaning from the metric table, the plots (or why there
+// are none: plots_missing) and the versions.
 std::string reportHtml(const nlohmann::json& metrics, const RunContext& context,
-                       const std::string& plots_missing);
+                       const std::string& plots_missing,
+                       const std::vector<std::pair<std::string, std::string>>& pictures);
 
 }  // namespace baxter

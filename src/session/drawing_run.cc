@@ -89,6 +89,15 @@ StrokePlan planScenario(const DrawingSetup& setup) {
   return planStrokes(strokeSource(setup), strokePlanConfig(setup));
 }
 
+std::string failureOf(const SessionResult& session, const std::vector<std::string>& violations) {
+  if (session.failure != SessionFailure::kNone) return failureName(session.failure);
+  if (session.interrupted_by != 0) return "interrupted";
+  if (session.robot_fault) return "robot_fault";
+  if (!session.completed) return "safe_stop";
+  if (!violations.empty()) return "bounds_missed";
+  return "";
+}
+
 DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const DrawingRunSetup& setup) {
   if (!setup.robot || !setup.model || !setup.poses)
     throw std::logic_error("runDrawing: the robot, its model and its poses are needed");
@@ -109,7 +118,15 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
   }
   run.metrics = drawingMetrics(run.session, context);
   run.metrics["backend"] = setup.robot->description();
-  run.violations = boundViolations(run.metrics, scenario);
+  if (run.session.failure == SessionFailure::kSheetNotFound) {
+    // No estimate to judge: the truth's comparison would be with nothing.
+    for (const char* key : {"plane_position_error_mm", "plane_normal_error_deg", "sheet_residual_px"}) {
+      if (run.metrics.contains(key)) run.metrics[key] = nullptr;
+    }
+  }
+  // A drawing that never was, or was never seen, misses no bound: its
+  // failure is the one thing to say.
+  if (run.session.failure == SessionFailure::kNone) run.violations = boundViolations(run.metrics, scenario);
   return run;
 }
 

@@ -53,9 +53,17 @@ struct DrawingRunResult {
   bool passed() const { return session.completed && violations.empty(); }
 };
 
-// Runs the scenario's drawing (planned by planScenario) and judges it.
-// Throws one line before any motion when the sheet is not found or the
-// drawing is out of reach; a stop on the way is a result (completed false).
+// What failed, as metrics.json's failure has it: the session's failure
+// (sheet_not_found, out_of_reach, no_final_picture), else interrupted,
+// robot_fault, safe_stop (a controller stopped the drawing) or
+// bounds_missed; "" when the drawing passed.
+std::string failureOf(const SessionResult& session, const std::vector<std::string>& violations);
+
+// Runs the scenario's drawing (planned by planScenario) and judges it. A
+// sheet not found or a drawing out of reach ends it before any motion, a
+// stop on the way ends it early: either is a result (completed false,
+// session.failure and stop_reason say why) with the pictures taken so far;
+// a failed session is held to no bounds.
 DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const DrawingRunSetup& setup);
 
 // The exit statuses of every program, as the README's table has them.

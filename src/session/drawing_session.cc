@@ -126,6 +126,16 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   if (trajectory.samples.empty()) throw std::runtime_error("the pen trajectory is empty: nothing to draw");
   double drawing_start = start_time;
   bool drawing = false;
+  // A failure leaves the robot holding still and keeps what was taken, with
+  // the expected picture beside it.
+  auto failed = [&](SessionFailure failure, const std::string& reason) {
+    result.completed = false;
+    result.failure = failure;
+    result.stop_reason = reason;
+    result.session_time_s = robot_.time() - start_time;
+    evaluate(result, trajectory, config_);
+    return std::move(result);  // the session ends here
+  };
   try {
     // 1. The initial pose.
     moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
@@ -133,16 +143,22 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     if (progress) progress({"sheet estimation", 0.0, robot_.time()});
     try {
       result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
-    } catch (const std::runtime_error&) {
+    } catch (const SheetNotFound& not_found) {
+      result.sheet = not_found.seen;
+      result.camera_before = result.sheet.last_frame;
       RobotState state;
       readChecked(state);  // a stopped robot explains a missing picture best
+      return failed(SessionFailure::kSheetNotFound, not_found.what());
+    } catch (const std::runtime_error&) {
+      RobotState state;
+      readChecked(state);
       throw;
     }
     result.camera_before = result.sheet.last_frame;
     const Eigen::Isometry3d rMo = result.sheet.rMo;
     // 4. Every point within reach, before any motion.
     const std::string unreachable = checkReach(trajectory, rMo);
-    if (!unreachable.empty()) throw std::runtime_error(unreachable);
+    if (!unreachable.empty()) return failed(SessionFailure::kOutOfReach, unreachable);
 
     // 5. Above the first point, then the strokes.
     const PoseSolution first =
@@ -207,7 +223,8 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
     if (!robot_.grabLeftHandImage(result.camera_after)) {
       readChecked(state);
-      throw std::runtime_error("the hand camera gave no picture of the finished drawing");
+      return failed(SessionFailure::kNoFinalPicture,
+                    "the hand camera gave no picture of the finished drawing");
     }
   } catch (const RobotFault& fault) {
     // The backend has already stopped the robot; keep what was measured.

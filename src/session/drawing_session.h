@@ -60,9 +60,38 @@ struct SessionProgress {
   double time = 0.0;
 };
 
+// What kept a session from its drawing or from the picture that judges it,
+// with the robot unharmed and holding where it was.
+enum class SessionFailure {
+  kNone,
+  kSheetNotFound,   // the hand camera did not find the sheet's four dots
+  kOutOfReach,      // a point of the drawing is out of the right arm's reach
+  kNoFinalPicture,  // the hand camera gave no picture of the finished drawing
+};
+
+// A failure's name as metrics.json has it ("sheet_not_found", ...; "" for
+// none).
+inline const char* failureName(SessionFailure failure) {
+  switch (failure) {
+    case SessionFailure::kNone:
+      return "";
+    case SessionFailure::kSheetNotFound:
+      return "sheet_not_found";
+    case SessionFailure::kOutOfReach:
+      return "out_of_reach";
+    case SessionFailure::kNoFinalPicture:
+      return "no_final_picture";
+  }
+  return "";
+}
+
 struct SessionResult {
   bool completed = false;  // false: stopped early, see stop_reason
   std::string stop_reason;
+  // The session failed before any motion (the dots, the reach) or after
+  // the drawing (no final picture): completed is false, stop_reason says
+  // why, and what was taken so far (the sheet estimate's pictures) is kept.
+  SessionFailure failure = SessionFailure::kNone;
   // The backend stopped the robot (RobotState::fault): the session ended
   // where it was, without the final picture and its evaluation.
   bool robot_fault = false;
@@ -90,9 +119,11 @@ class DrawingSession {
   DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
                  const SimulationTruth* truth = nullptr);
 
-  // Runs the whole drawing. Throws std::runtime_error before any motion when
-  // the dots are not found or a part of the drawing is out of reach; a
-  // controller's safe stop ends the drawing early (completed = false).
+  // Runs the whole drawing. When the dots are not found or a part of the
+  // drawing is out of reach it returns before any motion, with failure set
+  // and the pictures taken so far; a controller's safe stop, a robot fault
+  // or a stop request ends the drawing early. Either way completed is false
+  // and stop_reason says why. Throws only on an empty trajectory.
   SessionResult run(const PenTrajectory& trajectory, DrawingController& controller,
                     const std::function<void(const SessionProgress&)>& progress = {});
 
