@@ -5,14 +5,19 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+#include <time.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "io/child_process.h"
 #include "io/result_folder.h"
 #include "io/text_file.h"
+#include "report/report_html.h"
 
 namespace baxter {
 namespace {
@@ -21,6 +26,23 @@ namespace fs = std::filesystem;
 
 const std::string kProgram = std::string(BAXTER_BIN_DIR) + "/baxter-draw";
 const std::string kScenarios = std::string(BAXTER_SOURCE_DIR) + "/scenarios";
+const std::string kFixtures = std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios";
+
+nlohmann::json readMetrics(const fs::path& folder) {
+  return nlohmann::json::parse(readTextFile((folder / "metrics.json").string(), "metrics"));
+}
+
+// The real-time clock's now, and a file's modification time on it, in s.
+double realTimeNow() {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  return static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9;
+}
+double modificationTime(const fs::path& file) {
+  struct stat status {};
+  if (stat(file.c_str(), &status) != 0) return 0.0;
+  return static_cast<double>(status.st_mtim.tv_sec) + status.st_mtim.tv_nsec * 1e-9;
+}
 
 class CommandsTest : public ::testing::Test {
  protected:
@@ -115,6 +137,88 @@ TEST_F(CommandsTest, CtrlCStopsADrawingAndKeepsAMarkedFolder) {
   EXPECT_NE(metrics.find("\"interrupted\": true"), std::string::npos);
   EXPECT_NE(metrics.find("\"completed\": false"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "log.csv"));
+}
+
+// What a failed run's folder must hold: the marker saying it failed, the
+// pictures named, report.html with a FAILED heading and the reason, and
+// metrics.json with passed false, the failure and its reason.
+void expectFailedFolder(const fs::path& out, const std::string& failure, const std::string& reason,
+                        const std::vector<std::string>& pictures, const std::string& log) {
+  ASSERT_TRUE(fs::is_directory(out)) << "no folder: " << log;
+  EXPECT_TRUE(isResultFolder(out.string()));
+  EXPECT_NE(readTextFile((out / kResultMarker).string(), "marker").find("failed"), std::string::npos);
+  for (const std::string& picture : pictures)
+    EXPECT_TRUE(fs::exists(out / picture)) << picture << " is missing";
+  EXPECT_FALSE(fs::exists(out / "drawn.png")) << "nothing was drawn";
+  EXPECT_FALSE(fs::exists(out / "camera_after.png"));
+  const std::string html = readTextFile((out / "report.html").string(), "report");
+  EXPECT_NE(html.find("FAILED"), std::string::npos);
+  EXPECT_EQ(html.find("PASSED"), std::string::npos);
+  EXPECT_NE(html.find(htmlEscape(reason)), std::string::npos) << "the report does not say why";
+  for (const std::string& picture : pictures) EXPECT_NE(html.find(picture), std::string::npos) << picture;
+  const nlohmann::json m = readMetrics(out);
+  EXPECT_EQ(m.value("passed", true), false);
+  EXPECT_EQ(m.value("completed", true), false);
+  EXPECT_EQ(m.value("failure", std::string()), failure);
+  EXPECT_NE(m.value("stop_reason", std::string()).find(reason), std::string::npos) << m.dump(2);
+  EXPECT_FALSE(m.contains("bounds_missed")) << "a drawing that never was misses no bound";
+  EXPECT_GT(m.value("wall_time_s", 0.0), 0.0);
+}
+
+TEST_F(CommandsTest, DotsNotFoundLeaveAFailedFolderWithWhatTheCameraSaw) {
+  const fs::path out = root_ / "dark";
+  const ChildExit exit =
+      run({"run", kFixtures + "/dots_not_visible.yaml", "--out", out.string(), "--quiet"}, "dark");
+  EXPECT_EQ(exit.exit_code, 1) << log("dark");
+  EXPECT_NE(log("dark").find("baxter-draw: the sheet's four dots were not found"), std::string::npos)
+      << log("dark");
+  expectFailedFolder(out, "sheet_not_found", "dots were not found",
+                     {"camera_before.png", "dot_search.png", "expected.png"}, log("dark"));
+  const nlohmann::json m = readMetrics(out);
+  EXPECT_TRUE(m["plane_position_error_mm"].is_null()) << "no estimate to compare with the truth";
+}
+
+TEST_F(CommandsTest, ADrawingOutOfReachLeavesAFailedFolderWithTheSheetsPictures) {
+  const fs::path out = root_ / "unreachable";
+  const ChildExit exit =
+      run({"run", kFixtures + "/sheet_out_of_reach.yaml", "--out", out.string(), "--quiet"}, "unreachable");
+  EXPECT_EQ(exit.exit_code, 1) << log("unreachable");
+  EXPECT_NE(log("unreachable").find("baxter-draw: the drawing is out of the right arm's reach"),
+            std::string::npos)
+      << log("unreachable");
+  expectFailedFolder(out, "out_of_reach", "out of the right arm's reach",
+                     {"camera_before.png", "dot_search.png", "expected.png"}, log("unreachable"));
+  const nlohmann::json m = readMetrics(out);
+  EXPECT_TRUE(m["plane_position_error_mm"].is_number()) << "the sheet was found";
+}
+
+TEST_F(CommandsTest, APassedRunsWallTimeCoversTheWholeProgramToItsLastFile) {
+  const fs::path out = root_ / "mark";
+  const double started = realTimeNow();
+  const auto outer_start = std::chrono::steady_clock::now();
+  const ChildExit exit = run(
+      {"run", kScenarios + "/thesis/circle_mark_impedance.yaml", "--out", out.string(), "--quiet"}, "mark");
+  const double outer = std::chrono::duration<double>(std::chrono::steady_clock::now() - outer_start).count();
+  ASSERT_EQ(exit.exit_code, 0) << log("mark");
+  const nlohmann::json m = readMetrics(out);
+  const double wall = m.value("wall_time_s", 0.0);
+  std::cout << "wall_time_s " << wall << " s, the program took " << outer << " s from outside\n";
+  // The process's start time is kept in 10 ms ticks: it may read up to one
+  // tick before the outer timer's start.
+  EXPECT_LE(wall, outer + 0.011);
+  EXPECT_GE(wall, outer - 0.5) << "the wall time leaves out part of the run";
+  // It covers the report, and metrics.json is the last file written.
+  EXPECT_GE(wall + 0.011, modificationTime(out / "report.html") - started);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    if (entry.path().filename() == kResultMarker) continue;  // marked before metrics.json
+    EXPECT_LE(modificationTime(entry.path()), modificationTime(out / "metrics.json")) << entry.path();
+  }
+  EXPECT_TRUE(m["wall_time_breakdown_s"].contains("write_results"));
+  EXPECT_TRUE(m["wall_time_breakdown_s"].contains("start"));
+  EXPECT_EQ(m.value("passed", false), true);
+  EXPECT_FALSE(m.contains("failure"));
+  EXPECT_NE(readTextFile((out / "report.html").string(), "report").find("PASSED"), std::string::npos);
+  EXPECT_NE(readTextFile((out / kResultMarker).string(), "marker").find("complete"), std::string::npos);
 }
 
 // A scenario whose name tries to leave the comparison's folder and to get
