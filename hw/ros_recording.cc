@@ -151,6 +151,11 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
                          {"robot_fault", result.robot_fault},
                          {"drawing_time_s", result.drawing_time_s},
                          {"session_time_s", result.session_time_s}};
+  outcome["failure"] = failureName(result.failure);
+  // What a search that did not find the dots saw, for its picture.
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const Eigen::Vector2d& p : result.sheet.dot_candidates) candidates.push_back({p.x(), p.y()});
+  outcome["dot_candidates"] = candidates;
   std_msgs::String text;
   text.data = outcome.dump();
   bag.write(kRecordedOutcomeTopic, time, text);
@@ -252,6 +257,17 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
       record.result.completed = o.value("completed", false);
       record.result.stop_reason = o.value("stop_reason", std::string());
       record.result.robot_fault = o.value("robot_fault", false);
+      const std::string failure = o.value("failure", std::string());
+      for (SessionFailure f :
+           {SessionFailure::kSheetNotFound, SessionFailure::kOutOfReach, SessionFailure::kNoFinalPicture}) {
+        if (failure == failureName(f)) record.result.failure = f;
+      }
+      if (o.contains("dot_candidates") && o["dot_candidates"].is_array()) {
+        for (const nlohmann::json& p : o["dot_candidates"]) {
+          if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
+            record.result.sheet.dot_candidates.emplace_back(p[0].get<double>(), p[1].get<double>());
+        }
+      }
       record.result.drawing_time_s = o.value("drawing_time_s", 0.0);
       record.result.session_time_s = o.value("session_time_s", 0.0);
       have[4] = true;

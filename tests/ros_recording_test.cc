@@ -68,6 +68,8 @@ SessionRecord sampleRecord() {
   record.result.completed = false;
   record.result.stop_reason = "stopped on purpose";
   record.result.robot_fault = true;
+  record.result.failure = SessionFailure::kOutOfReach;
+  record.result.sheet.dot_candidates = {Eigen::Vector2d(1.5, 2.5), Eigen::Vector2d(3.0, 4.0)};
   record.result.drawing_time_s = 12.5;
   record.result.session_time_s = 20.25;
   return record;
@@ -140,6 +142,8 @@ TEST(RosRecording, TheRecordAddedToTheRobotsBagReadsBackBesideItsMessages) {
   EXPECT_EQ(read.result.completed, written.result.completed);
   EXPECT_EQ(read.result.stop_reason, written.result.stop_reason);
   EXPECT_EQ(read.result.robot_fault, written.result.robot_fault);
+  EXPECT_EQ(read.result.failure, written.result.failure);
+  EXPECT_EQ(read.result.sheet.dot_candidates, written.result.sheet.dot_candidates);
   EXPECT_EQ(read.result.drawing_time_s, written.result.drawing_time_s);
   EXPECT_EQ(read.result.session_time_s, written.result.session_time_s);
 }

@@ -18,9 +18,10 @@ struct SessionRecord {
   // The planned trajectory the session followed.
   PenTrajectory trajectory;
   // Kept of it: every control tick (log), the sheet estimate, the camera
-  // pictures before and after, and the outcome (completed, stop_reason,
-  // robot_fault, drawing_time_s, session_time_s); read back, the pictures'
-  // evaluation is left to DrawingSession::evaluate.
+  // pictures before and after, the dot search's blobs when it failed, and
+  // the outcome (completed, stop_reason, robot_fault, failure,
+  // drawing_time_s, session_time_s); read back, the pictures' evaluation is
+  // left to DrawingSession::evaluate.
   SessionResult result;
 };
 
