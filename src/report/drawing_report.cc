@@ -94,7 +94,8 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
   picture("drawn_front_view.png", result.drawn_front_view, "");
   picture("camera_before.png", result.camera_before.image, "Camera before");
   picture("camera_after.png", result.camera_after.image, "Camera after");
-  // A recording of a search that failed has no dots to show.
+  // The dots found, or what a failed search found; an estimate without dots
+  // (an old recording) has nothing to show.
   const bool dots_found = result.failure != SessionFailure::kSheetNotFound &&
                           std::any_of(result.sheet.dot_pixels.begin(), result.sheet.dot_pixels.end(),
                                       [](const Eigen::Vector2d& p) { return !p.isZero(); });
