@@ -111,12 +111,23 @@ int longestRunAbove(const std::vector<SessionTick>& log, double limit, bool trut
   return longest;
 }
 
+// One comparison's figures against the input's own drawing, under prefix.
+void addInputComparison(nlohmann::json& m, const std::string& prefix, const DrawingComparison& c) {
+  m[prefix + "match"] = finiteOrNan(c.match);
+  m[prefix + "chamfer_mm"] = finiteOrNan(c.chamfer_mm);
+  m[prefix + "p95_distance_mm"] = finiteOrNan(c.p95_distance_mm);
+  m[prefix + "coverage"] = c.coverage;
+  m[prefix + "spurious_ink"] = c.spurious_ink;
+  m[prefix + "missing_length_mm"] = c.missing_length_mm;
+  m[prefix + "extra_length_mm"] = c.extra_length_mm;
+}
+
 // The break figures of one view, under prefix ("" the camera's, "truth_").
 void addBreaks(nlohmann::json& m, const std::string& prefix, const StrokeBreakSummary& b) {
   m[prefix + "stroke_coverage"] = b.length_mm > 0 ? 1.0 - b.missing_fraction : 0.0;
   m[prefix + "breaks"] = b.breaks;
-  m[prefix + "missing_mm"] = b.missing_mm;
-  m[prefix + "missing_fraction"] = b.missing_fraction;
+  m[prefix + "break_length_mm"] = b.missing_mm;
+  m[prefix + "break_fraction"] = b.missing_fraction;
   m[prefix + "longest_break_mm"] = b.longest_break_mm;
   m[prefix + "landing_missing_mm"] = b.landing_missing_mm;
   m[prefix + "corner_distance_max_mm"] = b.max_corner_distance_mm;
@@ -128,7 +139,7 @@ void addBreaks(nlohmann::json& m, const std::string& prefix, const StrokeBreakSu
     strokes.push_back({{"stroke", f.stroke + 1},
                        {"length_mm", f.length_mm},
                        {"breaks", f.breaks},
-                       {"missing_mm", f.missing_mm},
+                       {"break_length_mm", f.missing_mm},
                        {"longest_break_mm", f.longest_break_mm},
                        {"landing_missing_mm", f.landing_missing_mm},
                        {"corner_distance_mm", f.corner_distance_mm},
@@ -155,6 +166,13 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);
   m["planned_coverage"] = planned.coverage;
   m["interrupted"] = result.interrupted_by != 0;
+  m["missing_length_mm"] = drawn.missing_length_mm;
+  m["extra_length_mm"] = drawn.extra_length_mm;
+  const bool have_input = !result.input.ink.empty();
+  if (have_input) {
+    addInputComparison(m, "input_planned_", result.input_vs_planned);
+    if (!result.camera_after.image.empty()) addInputComparison(m, "input_drawn_", result.input_vs_drawn);
+  }
   if (!result.camera_after.image.empty()) addBreaks(m, "", result.drawn_breaks);
   if (context.have_truth && !result.truth.ink.empty()) {
     // The twin's true ink, at truth_px_per_mm: what the twin is judged by.
@@ -165,6 +183,9 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
     m["truth_p95_distance_mm"] = finiteOrNan(t.p95_distance_mm);
     m["truth_coverage"] = t.coverage;
     m["truth_spurious_ink"] = t.spurious_ink;
+    m["truth_missing_length_mm"] = t.missing_length_mm;
+    m["truth_extra_length_mm"] = t.extra_length_mm;
+    if (have_input) addInputComparison(m, "input_truth_", result.input_vs_truth);
     addBreaks(m, "truth_", result.truth_breaks);
   }
   if (result.camera_after.image.empty()) {

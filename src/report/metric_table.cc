@@ -54,6 +54,9 @@ std::vector<MetricInfo> buildTable() {
       Row("interrupted", "", "a stop request (Ctrl-C, SIGTERM) ended the run where it was"),
       Row("interrupt_signal", "", "the signal that stopped the run (only when one did)"),
       Row("passed", "", "completed and every bound met"),
+      Row("failure", "",
+          "what failed (only when the run did not pass): sheet_not_found, out_of_reach, no_final_picture, "
+          "interrupted, robot_fault, safe_stop or bounds_missed; stop_reason or bounds_missed says why"),
       Row("bounds_missed", "", "the bounds the drawing missed, as text (only when it missed one)"),
       Row("backend", "", "the robot the drawing was made on"),
       // The drawing against the expected one.
@@ -96,6 +99,130 @@ std::vector<MetricInfo> buildTable() {
       Row("planned_coverage", "", "coverage of the expected drawing by the measured pen path")
           .higher()
           .bound(),
+      Row("missing_length_mm", "mm",
+          "length of the expected centre line with no drawn centre line within 1.5 mm (camera)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("extra_length_mm", "mm",
+          "length of the drawn centre line farther than 1.5 mm from the expected one")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_planned_match", "",
+          "matchShapes I1 of the input's own drawing and the planned strokes (what planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_planned_chamfer_mm", "mm",
+          "chamfer distance between the centre lines of the input's own drawing and the planned strokes "
+          "(what planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_planned_p95_distance_mm", "mm",
+          "95th percentile of the centre lines' distances: the input's own drawing and the planned strokes "
+          "(what planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_planned_coverage", "",
+          "coverage of the input's own line: the input's own drawing and the planned strokes (what planning "
+          "loses or adds)")
+          .higher()
+          .bound(),
+      Row("input_planned_spurious_ink", "",
+          "ink farther than 1.5 mm from the input's own line: the input's own drawing and the planned "
+          "strokes (what planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_planned_missing_length_mm", "mm",
+          "length of the input's own line missing: the input's own drawing and the planned strokes (what "
+          "planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_planned_extra_length_mm", "mm",
+          "length of line added to the input's own: the input's own drawing and the planned strokes (what "
+          "planning loses or adds)")
+          .lower()
+          .bound(),
+      Row("input_drawn_match", "",
+          "matchShapes I1 of the input's own drawing and the camera's drawing (the whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_drawn_chamfer_mm", "mm",
+          "chamfer distance between the centre lines of the input's own drawing and the camera's drawing "
+          "(the whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_drawn_p95_distance_mm", "mm",
+          "95th percentile of the centre lines' distances: the input's own drawing and the camera's drawing "
+          "(the whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_drawn_coverage", "",
+          "coverage of the input's own line: the input's own drawing and the camera's drawing (the whole)")
+          .higher()
+          .bound()
+          .drawn(),
+      Row("input_drawn_spurious_ink", "",
+          "ink farther than 1.5 mm from the input's own line: the input's own drawing and the camera's "
+          "drawing (the whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_drawn_missing_length_mm", "mm",
+          "length of the input's own line missing: the input's own drawing and the camera's drawing (the "
+          "whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_drawn_extra_length_mm", "mm",
+          "length of line added to the input's own: the input's own drawing and the camera's drawing (the "
+          "whole)")
+          .lower()
+          .bound()
+          .drawn(),
+      Row("input_truth_match", "",
+          "matchShapes I1 of the input's own drawing and the twin's true ink (the whole)")
+          .lower()
+          .bound()
+          .truth(),
+      Row("input_truth_chamfer_mm", "mm",
+          "chamfer distance between the centre lines of the input's own drawing and the twin's true ink (the "
+          "whole)")
+          .lower()
+          .bound()
+          .truth(),
+      Row("input_truth_p95_distance_mm", "mm",
+          "95th percentile of the centre lines' distances: the input's own drawing and the twin's true ink "
+          "(the whole)")
+          .lower()
+          .bound()
+          .truth(),
+      Row("input_truth_coverage", "",
+          "coverage of the input's own line: the input's own drawing and the twin's true ink (the whole)")
+          .higher()
+          .bound()
+          .truth(),
+      Row("input_truth_spurious_ink", "",
+          "ink farther than 1.5 mm from the input's own line: the input's own drawing and the twin's true "
+          "ink (the whole)")
+          .lower()
+          .bound()
+          .truth(),
+      Row("input_truth_missing_length_mm", "mm",
+          "length of the input's own line missing: the input's own drawing and the twin's true ink (the "
+          "whole)")
+          .lower()
+          .bound()
+          .truth(),
+      Row("input_truth_extra_length_mm", "mm",
+          "length of line added to the input's own: the input's own drawing and the twin's true ink (the "
+          "whole)")
+          .lower()
+          .bound()
+          .truth(),
       // Along each expected stroke, in the camera's front view (the
       // truth_ ones: in the twin's true ink).
       Row("stroke_coverage", "",
@@ -109,8 +236,8 @@ std::vector<MetricInfo> buildTable() {
           .lower()
           .bound()
           .drawn(),
-      Row("missing_mm", "mm", "the total length of those breaks").lower().bound().drawn(),
-      Row("missing_fraction", "", "the breaks' length over the expected strokes' length")
+      Row("break_length_mm", "mm", "the total length of those breaks").lower().bound().drawn(),
+      Row("break_fraction", "", "the breaks' length over the expected strokes' length")
           .lower()
           .bound()
           .drawn(),
@@ -162,13 +289,15 @@ std::vector<MetricInfo> buildTable() {
           .truth()
           .bound()
           .compare("true stroke cov.", 3),
+      Row("truth_missing_length_mm", "mm", "missing_length_mm of the true ink").lower().truth().bound(),
+      Row("truth_extra_length_mm", "mm", "extra_length_mm of the true ink").lower().truth().bound(),
       Row("truth_breaks", "", "breaks along the expected strokes in the true ink")
           .lower()
           .truth()
           .bound()
           .compare("true breaks", 0),
-      Row("truth_missing_mm", "mm", "their total length").lower().truth().bound(),
-      Row("truth_missing_fraction", "", "their length over the expected strokes' length")
+      Row("truth_break_length_mm", "mm", "their total length").lower().truth().bound(),
+      Row("truth_break_fraction", "", "their length over the expected strokes' length")
           .lower()
           .truth()
           .bound(),
@@ -254,7 +383,10 @@ std::vector<MetricInfo> buildTable() {
       // Time.
       Row("drawing_time_s", "s", "robot time spent following the trajectory").bound().compare(),
       Row("sim_time_s", "s", "robot time of the whole session"),
-      Row("wall_time_s", "s", "wall-clock time of the whole run"),
+      Row("wall_time_s", "s",
+          "wall-clock time of the whole run, from the program's start to just before metrics.json, the last "
+          "file, was written (report.html shows it as it was just before the page; rebuilt from a recording, "
+          "the session's own)"),
       Row("real_time_factor", "", "robot time over wall-clock time").higher(),
       Row("wall_time_breakdown_s", "s", "wall-clock time of each phase of the program"),
       Row("versions", "", "the libraries' versions"),

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "control/joint_move.h"
+#include "evaluation/input_reference_image.h"
 #include "io/interrupt.h"
 #include "vision/pose_solver.h"
 
@@ -126,6 +127,16 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   if (trajectory.samples.empty()) throw std::runtime_error("the pen trajectory is empty: nothing to draw");
   double drawing_start = start_time;
   bool drawing = false;
+  // A failure leaves the robot holding still and keeps what was taken, with
+  // the expected picture beside it.
+  auto failed = [&](SessionFailure failure, const std::string& reason) {
+    result.completed = false;
+    result.failure = failure;
+    result.stop_reason = reason;
+    result.session_time_s = robot_.time() - start_time;
+    evaluate(result, trajectory, config_, truth_);
+    return std::move(result);  // the session ends here
+  };
   try {
     // 1. The initial pose.
     moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
@@ -133,16 +144,22 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     if (progress) progress({"sheet estimation", 0.0, robot_.time()});
     try {
       result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
-    } catch (const std::runtime_error&) {
+    } catch (const SheetNotFound& not_found) {
+      result.sheet = not_found.seen;
+      result.camera_before = result.sheet.last_frame;
       RobotState state;
       readChecked(state);  // a stopped robot explains a missing picture best
+      return failed(SessionFailure::kSheetNotFound, not_found.what());
+    } catch (const std::runtime_error&) {
+      RobotState state;
+      readChecked(state);
       throw;
     }
     result.camera_before = result.sheet.last_frame;
     const Eigen::Isometry3d rMo = result.sheet.rMo;
     // 4. Every point within reach, before any motion.
     const std::string unreachable = checkReach(trajectory, rMo);
-    if (!unreachable.empty()) throw std::runtime_error(unreachable);
+    if (!unreachable.empty()) return failed(SessionFailure::kOutOfReach, unreachable);
 
     // 5. Above the first point, then the strokes.
     const PoseSolution first =
@@ -207,7 +224,8 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
     if (!robot_.grabLeftHandImage(result.camera_after)) {
       readChecked(state);
-      throw std::runtime_error("the hand camera gave no picture of the finished drawing");
+      return failed(SessionFailure::kNoFinalPicture,
+                    "the hand camera gave no picture of the finished drawing");
     }
   } catch (const RobotFault& fault) {
     // The backend has already stopped the robot; keep what was measured.
@@ -266,6 +284,11 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
   result.expected = pathImage(result.expected_paths, view, config.expected_stroke_width);
   result.planned = pathImage(result.planned_paths, view, config.expected_stroke_width);
   result.expected_vs_planned = compareDrawings(result.expected, result.planned, view);
+  const bool have_input = config.reference.isImage() || !config.reference.paths.empty();
+  if (have_input) {
+    result.input = referenceImage(config.reference, view, config.expected_stroke_width);
+    result.input_vs_planned = compareDrawings(result.input, result.expected, view);
+  }
   if (truth) {
     // The true ink, finer than any camera: what the twin judges by.
     FrontView& fine = result.truth_view;
@@ -275,6 +298,10 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
         truth->inkImage(), [truth](const Eigen::Vector2d& p) { return truth->inkPixel(p); }, fine);
     result.truth_expected = pathImage(result.expected_paths, fine, config.expected_stroke_width);
     result.expected_vs_truth = compareDrawings(result.truth_expected, result.truth, fine);
+    if (have_input) {
+      result.truth_input = referenceImage(config.reference, fine, config.expected_stroke_width);
+      result.input_vs_truth = compareDrawings(result.truth_input, result.truth, fine);
+    }
     result.truth_breaks = strokeBreaks(result.expected_paths, result.truth.ink, fine,
                                        halfLineWidthMm(result.truth, fine), config.breaks);
   }
@@ -286,6 +313,7 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
   result.drawn_front_view = warpToFrontView(result.camera_after.image, dots, view);
   result.drawn = drawnImage(result.drawn_front_view, view, config.ink_threshold);
   result.expected_vs_drawn = compareDrawings(result.expected, result.drawn, view);
+  if (have_input) result.input_vs_drawn = compareDrawings(result.input, result.drawn, view);
   result.drawn_breaks = strokeBreaks(result.expected_paths, result.drawn.ink, view,
                                      halfLineWidthMm(result.drawn, view), config.breaks);
 }

@@ -17,6 +17,7 @@
 #include "evaluation/stroke_breaks.h"
 #include "model/joint_poses.h"
 #include "model/robot_model.h"
+#include "planning/input_reference.h"
 #include "planning/pen_trajectory.h"
 #include "vision/sheet_estimation.h"
 
@@ -30,6 +31,10 @@ struct SessionConfig {
   // The same zone for the twin's true ink, finer than the camera sees it.
   double truth_px_per_mm = 4.0;
   StrokeBreakConfig breaks;              // how breaks, corners and overshoot are looked for
+  // The drawing the input asks for (StrokePlan::reference): the expected
+  // pictures from the input itself. Empty: none (a report rebuilt from a
+  // recording).
+  InputReference reference;
   double expected_stroke_width = 0.002;  // m, of the expected and planned pictures
   int ink_threshold = 150;               // grey level below which the front view is ink
   double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
@@ -64,9 +69,38 @@ struct SessionProgress {
   double time = 0.0;
 };
 
+// What kept a session from its drawing or from the picture that judges it,
+// with the robot unharmed and holding where it was.
+enum class SessionFailure {
+  kNone,
+  kSheetNotFound,   // the hand camera did not find the sheet's four dots
+  kOutOfReach,      // a point of the drawing is out of the right arm's reach
+  kNoFinalPicture,  // the hand camera gave no picture of the finished drawing
+};
+
+// A failure's name as metrics.json has it ("sheet_not_found", ...; "" for
+// none).
+inline const char* failureName(SessionFailure failure) {
+  switch (failure) {
+    case SessionFailure::kNone:
+      return "";
+    case SessionFailure::kSheetNotFound:
+      return "sheet_not_found";
+    case SessionFailure::kOutOfReach:
+      return "out_of_reach";
+    case SessionFailure::kNoFinalPicture:
+      return "no_final_picture";
+  }
+  return "";
+}
+
 struct SessionResult {
   bool completed = false;  // false: stopped early, see stop_reason
   std::string stop_reason;
+  // The session failed before any motion (the dots, the reach) or after
+  // the drawing (no final picture): completed is false, stop_reason says
+  // why, and what was taken so far (the sheet estimate's pictures) is kept.
+  SessionFailure failure = SessionFailure::kNone;
   // The backend stopped the robot (RobotState::fault): the session ended
   // where it was, without the final picture and its evaluation.
   bool robot_fault = false;
@@ -92,6 +126,13 @@ struct SessionResult {
   DrawingImage truth, truth_expected;
   DrawingComparison expected_vs_truth;
   StrokeBreakSummary truth_breaks;
+  // The input's own drawing (SessionConfig::reference) in the front view and
+  // in the truth's, and the three comparisons against it: what planning
+  // loses or adds (input vs the planned strokes, `expected`), and the whole
+  // (input vs the camera's drawing, and vs the true ink). Empty without a
+  // reference.
+  DrawingImage input, truth_input;
+  DrawingComparison input_vs_planned, input_vs_drawn, input_vs_truth;
   double drawing_time_s = 0.0;  // robot time spent following the trajectory
   double session_time_s = 0.0;  // robot time of the whole session
 };
@@ -103,9 +144,11 @@ class DrawingSession {
   DrawingSession(RobotBackend& robot, const RobotModel& model, SessionConfig config,
                  const SimulationTruth* truth = nullptr);
 
-  // Runs the whole drawing. Throws std::runtime_error before any motion when
-  // the dots are not found or a part of the drawing is out of reach; a
-  // controller's safe stop ends the drawing early (completed = false).
+  // Runs the whole drawing. When the dots are not found or a part of the
+  // drawing is out of reach it returns before any motion, with failure set
+  // and the pictures taken so far; a controller's safe stop, a robot fault
+  // or a stop request ends the drawing early. Either way completed is false
+  // and stop_reason says why. Throws only on an empty trajectory.
   SessionResult run(const PenTrajectory& trajectory, DrawingController& controller,
                     const std::function<void(const SessionProgress&)>& progress = {});
 
