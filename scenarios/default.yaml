@@ -17,3 +17,7 @@ bounds:
   coverage: {min: 0.95}
   spurious_ink: {max: 0.1}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink, from a run at this seed, with room for small changes.
+  truth_coverage: {min: 0.91}
+  truth_stroke_coverage: {min: 0.96}
+  truth_chamfer_mm: {max: 1.0}

@@ -103,8 +103,10 @@ endforeach()
 # status 2 when one is missed). Label "regression" marks the short ones,
 # "matrix" every scenario; `ctest -L regression` runs the first.
 if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
-  set(blank_position_scenarios circle_fast_position circle_mark_position circle_slow_position cross_position
-                               smiley_position)
+  set(blank_position_scenarios board_position circle_fast_position circle_mark_position circle_slow_position
+                               cross_position rectangle_fast_position rectangle_slow_position smiley_position)
+  set(broken_torque_scenarios board_torque circle_fast_torque circle_mark_torque circle_slow_torque cross_torque
+                              rectangle_fast_torque rectangle_slow_torque smiley_torque)
   set(short_scenarios circle_fast_impedance smiley_impedance cross_torque circle_mark_impedance rectangle_fast_velocity)
   file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/thesis/*.yaml)
   list(APPEND scenario_files ${CMAKE_SOURCE_DIR}/scenarios/default.yaml)
@@ -113,10 +115,19 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
       continue()
     endif()
     get_filename_component(name ${file} NAME_WE)
-    if(name IN_LIST blank_position_scenarios)
+    if(name IN_LIST broken_torque_scenarios)
+      # The thesis's torque gains press far too hard in the twin: a sheared
+      # scribble whose true ink covers far less than half the drawing, a
+      # broken drawing that fails its run. When the controller draws, these
+      # tests fail and move back to the plain list.
+      add_test(NAME regression.${name}
+               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
+                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=truth_coverage = 0."
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    elseif(name IN_LIST blank_position_scenarios)
       # The position baseline never reaches the paper (its target is the
-      # estimated surface and the compliant arm lags): a blank sheet, whose
-      # drawing cannot be measured, fails the run. When the baseline draws,
+      # estimated surface and the compliant arm lags), or barely: a blank
+      # sheet (ink shorter than 5 % of the expected line) fails the run. When the baseline draws,
       # these tests fail and move back to the plain list.
       add_test(NAME regression.${name}
                COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"

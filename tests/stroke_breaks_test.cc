@@ -185,11 +185,16 @@ TEST(StrokeBreaks, TheTruthViewPutsSheetInkWhereTheFrontViewHasIt) {
 
 TEST(StrokeBreaks, ABlankDrawingFailsWithoutAnyBound) {
   Scenario scenario;  // no bounds
-  nlohmann::json blank = {{"coverage", 0.0}, {"truth_coverage", 0.01}};
+  nlohmann::json blank = {
+      {"expected_length_mm", 500.0}, {"ink_length_mm", 0.0}, {"truth_ink_length_mm", 20.0}};
   const std::vector<std::string> missed = boundViolations(blank, scenario);
   ASSERT_EQ(missed.size(), 2u);
   EXPECT_NE(missed[0].find("the drawing is blank"), std::string::npos);
-  nlohmann::json drawn = {{"coverage", 0.9}, {"truth_coverage", 0.95}};
+  // A scribble far from the expected lines is no blank (its bounds judge it).
+  nlohmann::json drawn = {
+      {"expected_length_mm", 500.0}, {"ink_length_mm", 400.0}, {"truth_ink_length_mm", 20.0}};
+  ASSERT_EQ(boundViolations(drawn, scenario).size(), 1u);
+  drawn["truth_ink_length_mm"] = 300.0;
   EXPECT_TRUE(boundViolations(drawn, scenario).empty());
 }
 

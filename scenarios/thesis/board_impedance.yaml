@@ -19,3 +19,7 @@ bounds:
   coverage: {min: 0.71}
   planned_chamfer_mm: {max: 1.8}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink, from a run at this seed, with room for small changes.
+  truth_coverage: {min: 0.86}
+  truth_stroke_coverage: {min: 0.89}
+  truth_chamfer_mm: {max: 1.2}

@@ -19,3 +19,8 @@ bounds:
   coverage: {min: 0.00}
   planned_chamfer_mm: {max: 18.9}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink. The thesis's torque gains press far too hard and
+  # draw a sheared scribble (true coverage 0.04 at this seed): a broken
+  # drawing fails, and the regression test expects it to until the
+  # controller draws.
+  truth_coverage: {min: 0.5}

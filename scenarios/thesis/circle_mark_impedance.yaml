@@ -17,3 +17,7 @@ bounds:
   chamfer_mm: {max: 1.5}
   coverage: {min: 0.95}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink, from a run at this seed, with room for small changes.
+  truth_coverage: {min: 0.97}
+  truth_stroke_coverage: {min: 0.97}
+  truth_chamfer_mm: {max: 0.8}

@@ -18,3 +18,7 @@ bounds:
   coverage: {min: 0.85}
   planned_chamfer_mm: {max: 1.4}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink, from a run at this seed, with room for small changes.
+  truth_coverage: {min: 0.97}
+  truth_stroke_coverage: {min: 0.97}
+  truth_chamfer_mm: {max: 0.8}

@@ -126,6 +126,7 @@ StrokeBreakSummary strokeBreaks(const SheetPolylines& strokes, const cv::Mat& in
   cv::Mat no_ink, distance;
   cv::compare(ink, 0, no_ink, cv::CMP_EQ);
   cv::distanceTransform(no_ink, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const bool any_ink = cv::countNonZero(ink) > 0;
   // Each stroke's own region (its line widened by the probes), for telling
   // an overshoot from the ink of a stroke that meets it.
   cv::Mat labels = cv::Mat::zeros(view.size(), CV_32SC1);
@@ -192,6 +193,11 @@ StrokeBreakSummary strokeBreaks(const SheetPolylines& strokes, const cv::Mat& in
     double best_turn = 0.0;
     auto closeCorner = [&] {
       if (best < 0) return;
+      if (!any_ink) {  // no ink: nothing to measure a corner against (the breaks say so)
+        best = -1;
+        best_turn = 0.0;
+        return;
+      }
       const cv::Point2d& c = r.points[static_cast<size_t>(best)];
       f.corners.push_back(Eigen::Vector2d(c.x / (1000 * ppm) - view.zone_width / 2,
                                           c.y / (1000 * ppm) - view.zone_height / 2));

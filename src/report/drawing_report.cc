@@ -95,12 +95,14 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
   picture("drawn_front_view.png", result.drawn_front_view, "");
   if (!result.truth.ink.empty()) {
     picture("truth.png", onPaper(result.truth.ink), "Drawn (the twin's true ink)");
-    picture("truth_breaks.png",
-            breaksPicture(result.truth_expected, result.truth, result.truth_breaks.missing, result.truth_view),
-            "True ink along the strokes: missing red, extra blue");
+    picture(
+        "truth_breaks.png",
+        breaksPicture(result.truth_expected, result.truth, result.truth_breaks.missing, result.truth_view),
+        "True ink along the strokes: missing red, extra blue");
   }
   if (!result.drawn.ink.empty()) {
-    picture("breaks.png", breaksPicture(result.expected, result.drawn, result.drawn_breaks.missing, result.view),
+    picture("breaks.png",
+            breaksPicture(result.expected, result.drawn, result.drawn_breaks.missing, result.view),
             "Camera along the strokes: missing red, extra blue");
   }
   picture("camera_before.png", result.camera_before.image, "Camera before");

@@ -38,12 +38,15 @@ std::vector<std::string> boundViolations(const nlohmann::json& metrics, const Sc
       violations.push_back(std::string(key) + " could not be measured from the final picture");
   }
   // A blank drawing fails whatever the scenario's bounds: in each view that
-  // was judged, almost none of the expected line has ink.
-  for (const char* key : {"coverage", "truth_coverage"}) {
-    if (metrics.contains(key) && metrics[key].is_number() && metrics[key].get<double>() < kBlankCoverage) {
+  // was judged, the ink's centre line is shorter than kBlankInkShare of the
+  // expected one.
+  const double expected = metrics.value("expected_length_mm", 0.0);
+  for (const char* key : {"ink_length_mm", "truth_ink_length_mm"}) {
+    if (expected > 0 && metrics.contains(key) && metrics[key].is_number() &&
+        !(metrics[key].get<double>() >= kBlankInkShare * expected)) {
       std::ostringstream text;
-      text << "the drawing is blank: " << key << " = " << metrics[key].get<double>() << " (less than "
-           << kBlankCoverage * 100 << " % of the expected line has ink)";
+      text << "the drawing is blank: " << key << " = " << metrics[key].get<double>() << " mm, less than "
+           << kBlankInkShare * 100 << " % of the expected " << expected << " mm";
       violations.push_back(text.str());
     }
   }

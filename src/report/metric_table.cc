@@ -99,6 +99,8 @@ std::vector<MetricInfo> buildTable() {
       Row("planned_coverage", "", "coverage of the expected drawing by the measured pen path")
           .higher()
           .bound(),
+      Row("expected_length_mm", "mm", "length of the expected (planned strokes') centre line"),
+      Row("ink_length_mm", "mm", "length of the drawn centre line (camera)").drawn(),
       Row("missing_length_mm", "mm",
           "length of the expected centre line with no drawn centre line within 1.5 mm (camera)")
           .lower()
@@ -289,6 +291,7 @@ std::vector<MetricInfo> buildTable() {
           .truth()
           .bound()
           .compare("true stroke cov.", 3),
+      Row("truth_ink_length_mm", "mm", "length of the true ink's centre line").truth(),
       Row("truth_missing_length_mm", "mm", "missing_length_mm of the true ink").lower().truth().bound(),
       Row("truth_extra_length_mm", "mm", "extra_length_mm of the true ink").lower().truth().bound(),
       Row("truth_breaks", "", "breaks along the expected strokes in the true ink")
