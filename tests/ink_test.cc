@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "evaluation/stroke_breaks.h"
 #include "twin_motion.h"
+#include "vision/dot_tracker.h"
 
 namespace baxter {
 namespace {
@@ -226,6 +228,54 @@ TEST(Ink, TheSameSeedGivesTheSameInk) {
   EXPECT_EQ(cv::countNonZero(difference), 0);
   EXPECT_EQ(first.time(), second.time());
   EXPECT_EQ(first.truePenTip(), second.truePenTip());
+}
+
+// The evaluation issue's case: a line with 1 mm breaks every 5 mm, put on
+// the paper with addInk. The truth's front view at 4 px/mm sees every
+// break; the hand camera in the drawing-ready pose (about 1.5 mm per
+// pixel, warped to 2 px/mm) sees most of them as lighter pixels, where the
+// coverage at 1.5 mm sees none.
+TEST(Ink, BreaksOfOneMillimetreAreSeenInTheTrueInkAndMostlyByTheHandCamera) {
+  MujocoTwin twin{TwinConfig{}};
+  test::holdFor(twin, 0.5);
+  const std::vector<Eigen::Vector2d> line = {{-0.05, 0.03}, {0.05, 0.03}};  // 100 mm
+  cv::Mat mask = cv::Mat::zeros(twin.inkImageSize(), CV_8UC1);
+  const double half = 0.001;  // m, a 2 mm wide line, as the pen draws pressing hard
+  for (double along = 0.0; along < 0.1 - 1e-9; along += 0.005) {
+    // 4 mm of ink, then 1 mm without.
+    const Eigen::Vector2d a = line[0] + Eigen::Vector2d(along, 0), b = a + Eigen::Vector2d(0.004, 0);
+    std::vector<cv::Point> quad;
+    for (const Eigen::Vector2d& c :
+         {Eigen::Vector2d(a.x(), a.y() - half), Eigen::Vector2d(b.x(), b.y() - half),
+          Eigen::Vector2d(b.x(), b.y() + half), Eigen::Vector2d(a.x(), a.y() + half)}) {
+      const cv::Point2d p = twin.inkPixel(c);
+      quad.emplace_back(cvRound(p.x), cvRound(p.y));
+    }
+    cv::fillConvexPoly(mask, quad, cv::Scalar(255));
+  }
+  twin.addInk(mask);
+
+  FrontView fine = frontViewOf(twin.config().scene.sheet);
+  fine.px_per_mm = 4.0;
+  const DrawingImage truth = truthFrontView(
+      twin.inkImage(), [&](const Eigen::Vector2d& p) { return twin.inkPixel(p); }, fine);
+  const StrokeBreakSummary in_truth = strokeBreaks({line}, truth.ink, fine, 1.0);
+  std::cout << "true ink: " << in_truth.breaks << " breaks, " << in_truth.missing_mm << " mm missing\n";
+  EXPECT_GE(in_truth.breaks, 18);
+  EXPECT_LT(1.0 - in_truth.missing_fraction, 0.95);  // below every regression bound on it
+
+  clearTheView(twin);
+  CameraFrame frame;
+  ASSERT_TRUE(twin.grabLeftHandImage(frame));
+  DotTracker tracker;
+  ASSERT_EQ(tracker.process(frame.image), 4);
+  const FrontView view = frontViewOf(twin.config().scene.sheet);
+  const DrawingImage seen = drawnImage(warpToFrontView(frame.image, tracker.dots(), view), view);
+  const StrokeBreakSummary by_camera = strokeBreaks({line}, seen.ink, view, 1.0);
+  std::cout << "hand camera: " << by_camera.breaks << " breaks, " << by_camera.missing_mm << " mm missing\n";
+  EXPECT_GT(cv::countNonZero(seen.ink), 0) << "the camera does not see the line";
+  EXPECT_GE(by_camera.breaks, 10);
+  EXPECT_LE(by_camera.breaks, in_truth.breaks + 1);
 }
 
 }  // namespace
