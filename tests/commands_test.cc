@@ -206,7 +206,11 @@ TEST_F(CommandsTest, APassedRunsWallTimeCoversTheWholeProgramToItsLastFile) {
   // The process's start time is kept in 10 ms ticks: it may read up to one
   // tick before the outer timer's start.
   EXPECT_LE(wall, outer + 0.011);
-  EXPECT_GE(wall, outer - 0.5) << "the wall time leaves out part of the run";
+  // It reaches the last byte: metrics.json, written last, just after the
+  // time is taken. (The process's exit comes after it, and takes long under
+  // the sanitizers: the outer time is no lower bound.)
+  EXPECT_GE(wall, modificationTime(out / "metrics.json") - started - 0.25)
+      << "the wall time leaves out part of the run";
   // It covers the report, and metrics.json is the last file written.
   EXPECT_GE(wall + 0.011, modificationTime(out / "report.html") - started);
   for (const auto& entry : fs::directory_iterator(out)) {
