@@ -317,6 +317,27 @@ std::string errorOf(const std::function<void()>& call) {
   return "no error";
 }
 
+TEST(StrokeExtraction, OnlyTheFormatsDrawingsComeInAreDecoded) {
+  // A line on white in each accepted format decodes to the same strokes.
+  cv::Mat page(200, 300, CV_8UC1, cv::Scalar(255));
+  cv::line(page, {40, 100}, {260, 100}, cv::Scalar(0), 5);
+  for (const char* extension : {".png", ".jpg", ".bmp", ".tiff", ".pgm", ".webp"}) {
+    std::vector<unsigned char> bytes;
+    ASSERT_TRUE(cv::imencode(extension, page, bytes)) << extension;
+    EXPECT_EQ(extractStrokesFromBytes(bytes, {}, extension).strokes_px.size(), 1u) << extension;
+  }
+  // DICOM (GDCM crashed on a fuzzed one), and other formats OpenCV links,
+  // are refused before any decoder sees them.
+  std::vector<unsigned char> dicom(128, 0);
+  for (const char c : std::string("DICM")) dicom.push_back(static_cast<unsigned char>(c));
+  EXPECT_EQ(errorOf([&] { extractStrokesFromBytes(dicom, {}, "scan.dcm"); }),
+            "scan.dcm: not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, PNM or WebP)");
+  std::vector<unsigned char> radiance;
+  for (const char c : std::string("#?RADIANCE\n")) radiance.push_back(static_cast<unsigned char>(c));
+  EXPECT_EQ(errorOf([&] { extractStrokesFromBytes(radiance, {}, "light.hdr"); }),
+            "light.hdr: not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, PNM or WebP)");
+}
+
 TEST(StrokeExtraction, ImagesTooLargeOrNotLineDrawingsAreRefused) {
   EXPECT_EQ(errorOf([] { extractStrokes(cv::Mat(10, 8001, CV_8UC1, cv::Scalar(255)), {}, "wide.png"); }),
             "wide.png: the image of 8001 x 10 px is larger than 8000 px a side or 40 Mpx; reduce it first");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,6 +21,19 @@ namespace {
 
 // The size an image's header tells, for PNG, JPEG and BMP; zero when the
 // format is another or the header is cut.
+// Whether the bytes start as PNG, JPEG, BMP, TIFF, PNM (PBM, PGM, PPM,
+// PAM) or WebP do.
+bool isDrawingImageFormat(const std::vector<unsigned char>& b) {
+  auto starts = [&](std::initializer_list<unsigned char> magic, size_t at = 0) {
+    if (b.size() < at + magic.size()) return false;
+    return std::equal(magic.begin(), magic.end(), b.begin() + static_cast<long>(at));
+  };
+  return starts({0x89, 'P', 'N', 'G'}) || starts({0xFF, 0xD8, 0xFF}) || starts({'B', 'M'}) ||
+         starts({'I', 'I', 0x2A, 0x00}) || starts({'M', 'M', 0x00, 0x2A}) ||
+         (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7') ||
+         (starts({'R', 'I', 'F', 'F'}) && starts({'W', 'E', 'B', 'P'}, 8));
+}
+
 cv::Size headerSize(const std::vector<unsigned char>& b) {
   auto be32 = [&](size_t i) {
     return static_cast<long>(b[i]) << 24 | static_cast<long>(b[i + 1]) << 16 | b[i + 2] << 8 | b[i + 3];
@@ -487,6 +501,14 @@ RasterStrokes extractStrokes(const cv::Mat& image, const StrokeExtractionConfig&
 RasterStrokes extractStrokesFromBytes(const std::vector<unsigned char>& bytes,
                                       const StrokeExtractionConfig& config, const std::string& source_name) {
   if (bytes.empty()) throw std::runtime_error(source_name + ": the image file is empty");
+  // Only the formats a drawing comes in reach OpenCV's decoders: the others
+  // it links (DICOM through GDCM, JPEG 2000, OpenEXR, Radiance HDR, Sun
+  // raster) are large parsers that no drawing needs, and GDCM crashed on a
+  // fuzzed "image" of 100 bytes (tests/fuzz/regressions/image_fuzz).
+  if (!isDrawingImageFormat(bytes)) {
+    throw std::runtime_error(source_name +
+                             ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, PNM or WebP)");
+  }
   requireImageSize(headerSize(bytes), config, source_name);
   cv::Mat image;
   try {
@@ -495,7 +517,8 @@ RasterStrokes extractStrokesFromBytes(const std::vector<unsigned char>& bytes,
     image.release();  // OpenCV's own size limits and broken files
   }
   if (image.empty()) {
-    throw std::runtime_error(source_name + ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, ...)");
+    throw std::runtime_error(source_name +
+                             ": not an image OpenCV can decode (PNG, JPEG, BMP, TIFF, PNM or WebP)");
   }
   return extractStrokes(image, config, source_name);
 }
