@@ -126,6 +126,9 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   const mjModel* m = scene_->model();
   pen_geom_ = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
   paper_geom_ = mujocoId(m, mjOBJ_GEOM, "paper");
+  if (!config_.pen_contact.solver_friction) {
+    pen_friction_ = std::make_unique<PenFriction>(m, pen_geom_, p.pen_friction);
+  }
   ink_ = cv::Mat::zeros(scene_->paper().size(), CV_8UC1);
 
   std::mt19937_64 model_rng(config_.seed * 7919 + 17);
@@ -264,7 +267,11 @@ void MujocoTwin::waitForNextTick() {
     jointControlStep(*left_);
     jointControlStep(*right_);
     if (torque_sink_) torque_sink_->insert(torque_sink_->end(), d->ctrl, d->ctrl + m->nu);
-    mj_step(m, d);
+    if (pen_friction_) {
+      pen_friction_->step(m, d);
+    } else {
+      mj_step(m, d);
+    }
   }
   updateInk();
 }

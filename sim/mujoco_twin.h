@@ -18,6 +18,7 @@
 #include "backend/sheet_ink.h"
 #include "backend/simulation_truth.h"
 #include "backend/twin_config.h"
+#include "pen_friction.h"
 #include "twin_scene.h"
 
 namespace baxter {
@@ -105,6 +106,8 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   Eigen::Isometry3d robot_to_sheet_;  // oMr
   int pen_geom_ = -1;
   int paper_geom_ = -1;
+  // The tip's Coulomb friction, unless MuJoCo's solver has it (PenContactConfig).
+  std::unique_ptr<PenFriction> pen_friction_;
   double pen_force_ = 0.0;
   bool inking_ = false;
   Eigen::Vector2d last_ink_point_ = Eigen::Vector2d::Zero();

@@ -9,11 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "mjcf_writer.h"
 #include "model/model_files.h"
 #include "mujoco_model.h"
+#include "pen_friction.h"
 #include "twin_scene.h"
 
 namespace baxter {
@@ -59,6 +61,7 @@ struct DragFigures {
 struct Drag {
   DragFigures from_start;
   DragFigures steady;
+  double indentation = 0;  // m, the tip's deepest penetration riding steadily
 };
 
 // Friction is held to mu N only where the tip slides at the carrier's full
@@ -103,6 +106,8 @@ Drag drag(double speed, double carrier_mass, const MjcfOptions& options) {
   const int x_qpos = m->jnt_qposadr[x_joint];
   const int x_dof = m->jnt_dofadr[x_joint];
   const double mu = options.pen_friction;
+  std::unique_ptr<PenFriction> coulomb;
+  if (!options.pen_contact.solver_friction) coulomb = std::make_unique<PenFriction>(m, pen, mu);
 
   // Land and settle, then speed up over 50 ms and drag for a second. The
   // steady part starts 0.3 s after the carrier reached its speed: the
@@ -118,15 +123,20 @@ Drag drag(double speed, double carrier_mass, const MjcfOptions& options) {
   double reference = 0, reference_speed = 0;
   std::vector<double> normal, friction, steady_normal, steady_friction;
   std::vector<bool> sliding, steady_sliding;
+  double indentation = 0;
   while (d->time < end) {
     const double t = d->time;
     reference_speed = t < settle ? 0 : speed * std::min(1.0, (t - settle) / ramp);
     reference += reference_speed * m->opt.timestep;
     d->ctrl[x_actuator] = kp * (reference - d->qpos[x_qpos]) + kd * (reference_speed - d->qvel[x_dof]);
     d->ctrl[z_actuator] = kPushForce;
-    mj_step(m, d);
+    if (coulomb) {
+      coulomb->step(m, d);
+    } else {
+      mj_step(m, d);
+    }
     if (d->time < settle) continue;
-    double n = 0, f = 0;
+    double n = 0, f = 0, depth = 0;
     for (int i = 0; i < d->ncon; ++i) {
       const mjContact& c = d->contact[i];
       if (!((c.geom1 == pen && c.geom2 == paper) || (c.geom1 == paper && c.geom2 == pen))) continue;
@@ -134,18 +144,21 @@ Drag drag(double speed, double carrier_mass, const MjcfOptions& options) {
       mj_contactForce(m, d, i, wrench);
       n += wrench[0];
       f += std::hypot(wrench[1], wrench[2]);
+      depth = std::max(depth, -c.dist);
     }
+    if (coulomb) f = coulomb->frictionForce();
     normal.push_back(n);
     friction.push_back(f);
     sliding.push_back(d->time >= settle + ramp);
     if (d->time >= settle + ramp + transient) {
+      indentation = std::max(indentation, depth);
       steady_normal.push_back(n);
       steady_friction.push_back(f);
       steady_sliding.push_back(true);
     }
   }
   return {figuresOf(normal, friction, sliding, mu, m->opt.timestep),
-          figuresOf(steady_normal, steady_friction, steady_sliding, mu, m->opt.timestep)};
+          figuresOf(steady_normal, steady_friction, steady_sliding, mu, m->opt.timestep), indentation};
 }
 
 class ContactFixture : public ::testing::TestWithParam<double> {};
@@ -154,7 +167,7 @@ TEST_P(ContactFixture, ThePressedPenKeepsContactWithSteadyForceAndCoulombFrictio
   static const double carrier_mass = armMassAtThePenTip();
   const double speed = GetParam();
   MjcfOptions options;
-  options.pen_contact = PenContactConfig::feltTip();
+  options.pen_contact = PenContactConfig{};  // the twin's: Coulomb friction outside the solver
   const Drag result = drag(speed, carrier_mass, options);
   for (const auto& [part, f] :
        {std::make_pair("from start", result.from_start), std::make_pair("steady", result.steady)}) {
@@ -165,6 +178,8 @@ TEST_P(ContactFixture, ThePressedPenKeepsContactWithSteadyForceAndCoulombFrictio
         speed, carrier_mass, part, f.mean_normal_force, 100 * f.normal_force_spread,
         1000 * f.longest_contact_loss, f.mean_friction_ratio, 100 * f.worst_friction_error, f.samples);
   }
+  std::printf("contact fixture, %.3f m/s: indentation %.3f mm at %.0f N\n", speed, 1000 * result.indentation,
+              kPushForce);
   ASSERT_GT(result.steady.samples, 900);
   // From the first move on: never off the paper longer than 2 ms, and,
   // once at speed, the friction is Coulomb's at every step.
@@ -181,6 +196,66 @@ INSTANTIATE_TEST_SUITE_P(Speeds, ContactFixture, ::testing::Values(0.025, 0.05, 
                            return "at_" + std::to_string(static_cast<int>(std::lround(info.param * 1000))) +
                                   "_mm_per_s";
                          });
+
+
+// Why the friction is outside the solver: MuJoCo 2.2's own friction, on the
+// pyramidal cone at the same softness, lifts the sliding tip off the paper.
+TEST(ContactFixture, TheSolversPyramidalFrictionLiftsASlidingTip) {
+  MjcfOptions options;
+  options.pen_contact.solver_friction = true;
+  options.pen_contact.elliptic_cone = false;
+  const Drag result = drag(0.05, armMassAtThePenTip(), options);
+  std::printf("solver friction, pyramidal cone, 0.05 m/s: longest loss %.1f ms, F_t/(mu N) %.3f\n",
+              1000 * result.from_start.longest_contact_loss, result.from_start.mean_friction_ratio);
+  EXPECT_GT(result.from_start.longest_contact_loss, 0.002);
+}
+
+// The tip pressed with 4 N and pushed sideways by a constant force: below
+// mu N static friction holds it (it creeps by less than a tenth of a
+// millimetre in a second), above it the tip slides against mu N.
+TEST(ContactFixture, StaticFrictionHoldsBelowMuNAndTheTipSlidesAboveIt) {
+  const double carrier_mass = armMassAtThePenTip();
+  MjcfOptions options;
+  const std::string xml = buildPenOnPaperMjcf(defaultUrdfPath(), options, carrier_mass);
+  MjModelPtr model = loadMjcf(xml, "pen-on-paper fixture");
+  mjModel* m = model.get();
+  const int pen = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
+  const int x_joint = mujocoId(m, mjOBJ_JOINT, kPenCarrierSlideX);
+  const int x_actuator = mujocoId(m, mjOBJ_ACTUATOR, kPenCarrierSlideX);
+  const int z_actuator = mujocoId(m, mjOBJ_ACTUATOR, kPenCarrierSlideZ);
+  const double mu_n = options.pen_friction * kPushForce;
+  for (const double share : {0.5, 0.9, 1.5}) {
+    MjDataPtr data(mj_makeData(m));
+    mjData* d = data.get();
+    PenFriction friction(m, pen, options.pen_friction);
+    double start = 0, friction_sum = 0;
+    int samples = 0;
+    while (d->time < 1.3) {
+      const bool pushing = d->time >= 0.3;  // landed and settled first
+      d->ctrl[z_actuator] = kPushForce;
+      d->ctrl[x_actuator] = pushing ? share * mu_n : 0.0;
+      if (!pushing) start = d->qpos[m->jnt_qposadr[x_joint]];
+      friction.step(m, d);
+      if (pushing) {
+        friction_sum += friction.frictionForce();
+        ++samples;
+      }
+    }
+    const double moved = d->qpos[m->jnt_qposadr[x_joint]] - start;
+    const double mean_friction = friction_sum / samples;
+    std::printf("pushed sideways with %.1f mu N: moved %.4f mm in 1 s, mean friction %.3f N (mu N %.3f N)\n",
+                share, 1000 * moved, mean_friction, mu_n);
+    if (share < 1) {
+      EXPECT_LT(std::abs(moved), 1e-4) << share;
+      EXPECT_NEAR(mean_friction, share * mu_n, 0.05 * mu_n) << share;
+    } else {
+      // Sliding: a = (F - mu N) / m over the second.
+      const double expected = 0.5 * (share - 1) * mu_n / carrier_mass;
+      EXPECT_NEAR(moved, expected, 0.1 * expected) << share;
+      EXPECT_NEAR(mean_friction, mu_n, 0.05 * mu_n) << share;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace baxter

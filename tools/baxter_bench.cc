@@ -151,10 +151,13 @@ TwinFigures measureTwin() {
   std::copy(initial_qpos.begin(), initial_qpos.end(), d->qpos);
   std::copy(initial_qvel.begin(), initial_qvel.end(), d->qvel);
   const size_t steps = torques.size() / m->nu;
+  // The same physics: the pen's friction is part of it.
+  PenFriction friction(m, mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact"),
+                       TwinConfig{}.perturbations.pen_friction);
   const auto raw_start = Clock::now();
   for (size_t i = 0; i < steps; ++i) {
     std::copy(torques.begin() + i * m->nu, torques.begin() + (i + 1) * m->nu, d->ctrl);
-    mj_step(m, d);
+    friction.step(m, d);
   }
   const double raw_seconds = secondsSince(raw_start);
   return {simulated / twin_seconds, twin_seconds / raw_seconds - 1.0, simulated, ink};

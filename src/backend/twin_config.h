@@ -116,25 +116,28 @@ struct Perturbations {
   }
 };
 
-// The felt tip on the paper as MuJoCo's soft contact (README, "The felt tip
-// on the paper": where each figure comes from). The defaults are the
-// contact the drawings' gains were tuned on (pyramidal cone, solref 0.03 1),
-// on which a sliding tip hops; feltTip() is the contact that keeps to the
-// paper (tests/contact_fixture_test.cc holds it to a steady force and
-// Coulomb friction while it slides), which becomes the default once the
-// force loops are tuned on it.
+// The felt tip on the paper (README, "The felt tip on the paper": where each
+// figure comes from): MuJoCo's soft contact along the normal, frictionless in
+// MuJoCo's solver, with Coulomb friction applied outside it
+// (sim/pen_friction.h); tests/contact_fixture_test.cc holds it to contact
+// without loss, a steady force and Coulomb friction while it slides.
 struct PenContactConfig {
-  // Elliptic friction cone (true) or MuJoCo's pyramidal approximation,
+  // Friction in MuJoCo's constraint solver (condim 3, the cone below) instead
+  // of Coulomb friction applied outside it on a frictionless contact
+  // (sim/pen_friction.h).
+  bool solver_friction = false;
+  // With solver_friction: elliptic friction cone (true) or MuJoCo's pyramidal approximation,
   // whose edges mix the normal and the sliding velocity and lift a sliding
   // tip off the paper.
-  bool elliptic_cone = false;
+  bool elliptic_cone = true;
   // Ratio of the friction constraints' impedance to the normal one's
   // (MuJoCo's impratio; used with the elliptic cone).
   double impratio = 1.0;
   // solref: time constant (s) and damping ratio of the contact's reference
-  // response. Its damping, 2 / (impedance x time constant), also sets how
-  // hard a sliding tip is pushed off the paper by MuJoCo's convex contact
-  // model.
+  // response (0.97 mm indentation at 4 N on the arm's 6.69 kg at the tip).
+  // With solver_friction its damping, 2 / (impedance x time constant), also
+  // sets how hard a sliding tip is pushed off the paper by MuJoCo's convex
+  // contact model.
   double time_constant = 0.03;
   double damping_ratio = 1.0;
   // solimp: impedance at zero and at full indentation, and the indentation
@@ -143,18 +146,9 @@ struct PenContactConfig {
   double impedance_max = 0.95;
   double impedance_width = 0.003;
 
-  // The contact that keeps a sliding felt tip on the paper: elliptic cone,
-  // solref 0.1 s 0.5 (1.3 mm indentation at 4 N).
-  static PenContactConfig feltTip() {
-    PenContactConfig c;
-    c.elliptic_cone = true;
-    c.time_constant = 0.1;
-    c.damping_ratio = 0.5;
-    return c;
-  }
-
   template <class Archive>
   void serialize(Archive& a) {
+    a.boolean("solver_friction", solver_friction);
     a.boolean("elliptic_cone", elliptic_cone);
     a.number("impratio", impratio, 0.01, 1000);
     a.number("time_constant", time_constant, 0.002, 1);

@@ -219,7 +219,7 @@ struct ImpedanceConfig {
   // (PenContactConfig::feltTip) 3000: friction then acts all the time and
   // pulls the line about 1 mm off the path at 2000 (README, "The felt tip on
   // the paper").
-  double plane_stiffness = 2000.0;
+  double plane_stiffness = 3000.0;
   double normal_stiffness_pen_up = 2000.0;  // N/m, along the normal while the pen is up
   double normal_stiffness = 300.0;          // N/m, along the normal while drawing
   // Damping ratios, each from the inertia of its own direction. The plane's
