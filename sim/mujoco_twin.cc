@@ -222,9 +222,15 @@ void MujocoTwin::jointControlStep(Arm& arm) {
   const JointVector dq = arm.linkVelocities(d);
   JointVector torque;
   if (arm.mode == CommandMode::kTorque) {
+    // The series elastic actuator servoes its spring torque on the command
+    // plus gravity: gear friction and the motor's inertia are inside the loop.
     for (int i = 0; i < kArmJoints; ++i) {
+      const double deflection = d->qpos[arm.motor_qpos[i]] - q[i];
       const double deflection_rate = d->qvel[arm.motor_dof[i]] - dq[i];
-      torque[i] = arm.command[i] + arm.gravity[i] - g.torque_mode_spring_damping[i] * deflection_rate;
+      const double wanted = arm.command[i] + arm.gravity[i];
+      const double spring = arm.stiffness[i] * deflection;
+      torque[i] = wanted + g.torque_mode_spring_gain * (wanted - spring) -
+                  g.torque_mode_spring_damping[i] * deflection_rate;
     }
   } else {
     JointVector feed_velocity = JointVector::Zero();

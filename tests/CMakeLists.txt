@@ -103,13 +103,12 @@ endforeach()
 # status 2 when one is missed). Label "regression" marks the short ones,
 # "matrix" every scenario; `ctest -L regression` runs the first.
 if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
-  set(blank_position_scenarios board_position circle_fast_position circle_mark_position circle_slow_position
-                               cross_position rectangle_fast_position rectangle_slow_position smiley_position)
   set(broken_torque_scenarios board_torque circle_fast_torque circle_mark_torque circle_slow_torque cross_torque
                               rectangle_fast_torque rectangle_slow_torque smiley_torque)
   set(short_scenarios circle_fast_impedance smiley_impedance cross_torque circle_mark_impedance rectangle_fast_velocity)
   file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/thesis/*.yaml)
-  list(APPEND scenario_files ${CMAKE_SOURCE_DIR}/scenarios/default.yaml)
+  file(GLOB double_speed_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/double_speed/*.yaml)
+  list(APPEND scenario_files ${CMAKE_SOURCE_DIR}/scenarios/default.yaml ${double_speed_files})
   foreach(file IN LISTS scenario_files)
     if(NOT EXISTS ${file})
       continue()
@@ -122,16 +121,7 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
       # tests fail and move back to the plain list.
       add_test(NAME regression.${name}
                COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
-                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=truth_coverage = 0."
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-    elseif(name IN_LIST blank_position_scenarios)
-      # The position baseline never reaches the paper (its target is the
-      # estimated surface and the compliant arm lags), or barely: a blank
-      # sheet (ink shorter than 5 % of the expected line) fails the run. When the baseline draws,
-      # these tests fail and move back to the plain list.
-      add_test(NAME regression.${name}
-               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
-                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=the drawing is blank"
+                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=truth_coverage = 0[. ]"
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
     else()
       add_test(NAME regression.${name}
@@ -155,6 +145,9 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
   # A broken gain must make the best controller miss its bounds.
   baxter_expect(regression.broken_gain_misses_the_bounds 2 "bound missed: (chamfer_mm|coverage)"
                 run ${fixtures}/broken_gain.yaml --out ${out}/broken_gain --quiet)
+  # A blank sheet fails the run, whatever the bounds.
+  baxter_expect(regression.a_blank_drawing_fails 2 "the drawing is blank"
+                run ${fixtures}/blank_drawing.yaml --out ${out}/blank_drawing --quiet)
   baxter_expect(run_errors.missing_scenario 1 "no such scenario file" run ${fixtures}/no_such.yaml --out ${out}/x)
   baxter_expect(run_errors.missing_image 1 "no_such_drawing.png" run ${fixtures}/missing_image.yaml --out ${out}/x)
   baxter_expect(run_errors.sheet_out_of_reach 1 "out of the right arm's reach"

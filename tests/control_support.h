@@ -83,14 +83,6 @@ inline void appendSmoothMove(std::vector<PenSample>& samples, const Eigen::Vecto
   }
 }
 
-// The twin's pen-paper contact uses MuJoCo's default pyramidal friction
-// cone, with which a sliding felt tip hops: with friction 0.1 to 0.3 the true
-// force drops to zero for about a quarter of the ticks and peaks at 7 N and
-// more (16 to 22 N at a landing), whatever the controller. The elliptic cone
-// has no such artefact; the tests that judge the pen force on the paper use
-// it until sim/mjcf_writer.cc does.
-inline void useEllipticFrictionCone(MujocoTwin& twin) { twin.scene().model()->opt.cone = mjCONE_ELLIPTIC; }
-
 // How one stroke's pen force went: from the first tick the pen touched the
 // paper while drawing to the stroke's end.
 struct StrokeForce {
@@ -320,7 +312,6 @@ inline std::vector<StrokeForce> drawTwoStrokesOnALowSheet(ControllerType type, d
   twin_config.scene.table.top_height -= 0.03;
   config.type = type;
   ControlRig rig(twin_config, config, kNominalSheet);
-  useEllipticFrictionCone(rig.twin());
   const Eigen::Vector3d a(-0.06, -0.03, 0), b(0.06, -0.03, 0), c(0.06, 0.03, 0), d(-0.06, 0.03, 0);
   const Eigen::Vector3d up(0, 0, -0.04), lift(0, 0, -0.02);
   rig.placePen(a + up);

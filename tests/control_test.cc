@@ -65,11 +65,13 @@ TEST(Control, JointTorqueControllerFollowsALineInTheAirWithTheThesisGains) {
   // The thesis's Kp of 42 N·m/rad on s1, e0 and e1 against the gears' dry
   // friction (1 to 2 N·m) and Baxter's 4 % gravity model error leave
   // 0.02-0.05 rad per joint, i.e. centimetres at the pen: its lines end
-  // short, as the thesis saw. The wrist's Kv of 105 and 91 N·m·s/rad ring
-  // against the 250 N·m/rad wrist springs at about 25 Hz in this twin, up to
-  // the 5 N·m clamp.
+  // short, as the thesis saw. The wrist's Kv of 105, 91 and 28 N·m·s/rad
+  // (on 0.03, 0.06 and 0.0008 kg·m^2 of link inertia: faster than a 500 Hz
+  // loop can damp) ring at about 28 Hz in this twin, up to the 5 N·m clamp;
+  // with the series springs servoed (torque_mode_spring_gain) nothing damps
+  // them any more and the pen strays up to 24 mm off the line.
   EXPECT_LT(f.worst_tracking, 0.040);
-  EXPECT_LT(f.worst_path, 0.015);
+  EXPECT_LT(f.worst_path, 0.030);
   EXPECT_LT(f.final_error, 0.025);
 }
 

@@ -15,11 +15,19 @@ controller:
 bounds:
   # The final picture close over the sheet (session.final_picture).
   final_picture_mm_per_px: {max: 0.7}
-  # The best controller: at least as tight as chamfer 1.5 mm and coverage 0.95.
-  chamfer_mm: {max: 1.5}
-  coverage: {min: 0.95}
+  # The camera's view, from a run at this seed (1.000, 0.34 mm), with room.
+  chamfer_mm: {max: 0.7}
+  coverage: {min: 0.96}
   plane_position_error_mm: {max: 2}
-  # The twin's true ink, from a run at this seed, with room for small changes.
-  truth_coverage: {min: 0.96}
-  truth_stroke_coverage: {min: 0.96}
-  truth_chamfer_mm: {max: 0.9}
+  # The best controller's goals, judged by the twin's true ink and force
+  # (at this seed: coverage 1.000, chamfer 0.33 mm,
+  # spurious 0.000, longest break 0.0 mm,
+  # in band 0.988, largest 5.1 N).
+  truth_coverage: {min: 0.98}
+  truth_chamfer_mm: {max: 1.0}
+  truth_spurious_ink: {max: 0.02}
+  truth_longest_break_mm: {max: 1.0}
+  pen_off_paper_fraction: {max: 0.001}
+  pen_force_in_band_fraction_truth: {min: 0.9}
+  pen_force_estimate_rms_error_n: {max: 1.0}
+  max_pen_force_n: {max: 20}

@@ -17,7 +17,13 @@ bounds:
   # The final picture close over the sheet (session.final_picture).
   final_picture_mm_per_px: {max: 0.7}
   # Regression bounds from a run at this seed, with room for small changes.
-  chamfer_mm: {max: 53.5}
-  coverage: {min: 0.00}
+  chamfer_mm: {max: 0.7}
+  coverage: {min: 0.95}
   planned_chamfer_mm: {max: 1.3}
   plane_position_error_mm: {max: 2}
+  # The twin's true ink and force: the target 1.5 mm below the estimated
+  # sheet (controller.position.press_depth_mm), the arm's springs press.
+  truth_coverage: {min: 0.96}
+  truth_chamfer_mm: {max: 0.6}
+  pen_off_paper_fraction: {max: 0.02}
+  max_pen_force_n: {max: 12}

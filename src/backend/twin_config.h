@@ -32,7 +32,16 @@ struct JointControllerGains {
   double link_integral_limit = 0.005;
   // rad: the integral runs only while the link is this close to the reference.
   double link_integral_band = 0.005;
-  // Torque mode: damping of the spring's deflection rate, N·m·s/rad.
+  // Torque mode, a series elastic actuator's torque loop: the commanded
+  // torque plus the gravity model is the spring torque the motor servoes,
+  // measured by the spring's deflection (with the stiffness the robot
+  // believes). Proportional gain on the spring torque error (1: twice the
+  // error goes to the motor) and damping of the deflection rate, N·m·s/rad.
+  // Baxter's own gains are not published. 3 leaves a quarter of the gears'
+  // dry friction in the delivered torque (1 to 2 N·m without the loop); at 5
+  // the impedance controller's arm rang at about 45 Hz with the pen up, and
+  // 0 is the open loop (gear friction subtracted from every command).
+  double torque_mode_spring_gain = 3.0;
   JointArray torque_mode_spring_damping{15, 15, 12, 12, 2, 2, 2};
 
   // Every field, for scenarios (see scenario/yaml_fields.h for the archive).
@@ -44,6 +53,7 @@ struct JointControllerGains {
     a.number("link_integral_gain", link_integral_gain, 0, 100);
     a.number("link_integral_limit", link_integral_limit, 0, 0.5);
     a.number("link_integral_band", link_integral_band, 0, 0.5);
+    a.number("torque_mode_spring_gain", torque_mode_spring_gain, 0, 100);
     a.numbers("torque_mode_spring_damping", torque_mode_spring_damping, 0, 1e4);
   }
 };

@@ -145,10 +145,19 @@ struct PositionControllerConfig {
   // robot's own rate limit (ratio x 1.5 rad/s) stays above the IK's
   // 0.5 rad/s, so the IK alone shapes the motion.
   double speed_ratio = 1.0;
+  // m, how far below the estimated sheet the pen's target goes while it
+  // draws: the arm's series elastic joints turn the depth into the pen's
+  // force (no force loop), and the depth covers the estimate's error.
+  double press_depth = 0.0015;
+  // s, the time the target takes to go down to that depth at a stroke's
+  // start (and back up at its end).
+  double press_ramp_time = 0.2;
 
   template <class Archive>
   void serialize(Archive& a) {
     a.number("speed_ratio", speed_ratio, 0.01, 1.0);
+    a.scaled("press_depth_mm", press_depth, 1000.0, 0, 50);
+    a.number("press_ramp_time", press_ramp_time, 0, 5);
   }
 };
 
@@ -215,11 +224,11 @@ struct JointTorqueConfig {
 // Operational-space impedance: stiff in the sheet plane, soft along the
 // normal with a contact force set-point, posture in the null space.
 struct ImpedanceConfig {
-  // N/m, along the sheet's x and y. On the felt tip's contact
-  // (PenContactConfig::feltTip) 3000: friction then acts all the time and
-  // pulls the line about 1 mm off the path at 2000 (README, "The felt tip on
-  // the paper").
-  double plane_stiffness = 3000.0;
+  // N/m, along the sheet's x and y. 5000: the felt tip's friction (about
+  // 1.2 N at 4 N) acts all the time and at 3000 pulled the slow circle and
+  // rectangle about a millimetre off the path (README, "The felt tip on the
+  // paper").
+  double plane_stiffness = 5000.0;
   double normal_stiffness_pen_up = 2000.0;  // N/m, along the normal while the pen is up
   double normal_stiffness = 300.0;          // N/m, along the normal while drawing
   // Damping ratios, each from the inertia of its own direction. The plane's
@@ -263,10 +272,15 @@ struct ImpedanceConfig {
   // torque that reaches each link is closed on what was asked plus the
   // URDF's G(q), which overcomes the gears' dry friction (torque mode
   // otherwise subtracts it from the command) and Baxter's gravity model
-  // error. Set it to 0 where the robot's own torque loop already does this;
-  // on the real arm the s1 support spring carries weight outside the series
-  // spring, which this loop would fight until it is modelled.
-  double effort_feedback_gain = 2.0;
+  // error. Baxter's torque mode servoes each series spring on the command
+  // already (the twin's, TwinConfig joint_control torque_mode_spring_gain 3,
+  // leaves a quarter of the gears' friction): 1 here takes out most of the
+  // rest and the gravity model's error (the true force in band 0.97-0.99 of
+  // the thesis's drawings); 2 with a spring servo of 5 pulled the lines
+  // about a millimetre off. On the real arm the s1 support spring carries
+  // weight outside the series spring, which this loop would fight until it
+  // is modelled.
+  double effort_feedback_gain = 1.0;
   // Adds C(q, dq) dq from the URDF (the thesis neglected it).
   bool compensate_coriolis = true;
   bool robot_compensates_gravity = true;  // as JointTorqueConfig

@@ -1,5 +1,7 @@
 #include "control/position_controller.h"
 
+#include <algorithm>
+
 namespace baxter {
 
 PositionController::PositionController(const ArmChain& pen_chain, const ControllerConfig& config)
@@ -10,13 +12,26 @@ void PositionController::start(RobotBackend& robot, const RobotState& state) {
   reset(state);
 }
 
-void PositionController::resetLaw(const RobotState& state) { ik_.reset(state.right.position); }
+void PositionController::resetLaw(const RobotState& state) {
+  ik_.reset(state.right.position);
+  depth_ = 0.0;
+}
 
 ControlStatus PositionController::computeLaw(const ControlInput& input, const ArmTerms&,
                                              const PenForceEstimate&, ControlOutput& output) noexcept {
-  if (!ik_.step(input.target, input.period)) return ControlStatus::kNonFiniteValue;
+  const PositionControllerConfig& c = config().position;
+  // The press depth, ramped in and out; its rate is the target's too.
+  const double wanted = input.target.drawing ? c.press_depth : 0.0;
+  const double step = c.press_ramp_time > 0 ? c.press_depth * input.period / c.press_ramp_time : c.press_depth;
+  const double previous = depth_;
+  depth_ = std::clamp(wanted, depth_ - step, depth_ + step);
+  const Eigen::Vector3d normal = input.rMo.linear().col(2);  // into the paper
+  PenTarget target = input.target;
+  target.position += depth_ * normal;
+  target.velocity += (depth_ - previous) / input.period * normal;
+  if (!ik_.step(target, input.period)) return ControlStatus::kNonFiniteValue;
   output.desired_position = ik_.state().position;
-  output.height_offset = 0.0;
+  output.height_offset = depth_;
   output.command.mode = CommandMode::kPosition;
   output.command.values = ik_.state().position;
   return ik_.state().unreachable ? ControlStatus::kUnreachable : ControlStatus::kOk;

@@ -12,7 +12,8 @@
 
 namespace baxter {
 
-// IK positions in position mode; the pen height is the plan's.
+// IK positions in position mode; while drawing, the pen's target is
+// PositionControllerConfig::press_depth below the estimated sheet.
 class PositionController : public GuardedController {
  public:
   // The controller over the chain from the robot base to the pen tip.
@@ -31,6 +32,7 @@ class PositionController : public GuardedController {
 
  private:
   InverseKinematics ik_;
+  double depth_ = 0.0;  // m, below the planned height, now
 };
 
 }  // namespace baxter

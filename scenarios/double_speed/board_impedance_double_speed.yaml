@@ -1,0 +1,21 @@
+# The best controller at twice the thesis's speed (0.2 m/s instead of
+# 0.1): its true ink must still cover 95 % of the drawing.
+name: board_impedance_double_speed
+description: tic-tac-toe board, two vertical then two horizontal lines, top to bottom, left to right, at 0.2 m/s, twice the thesis's, impedance controller
+seed: 1
+input:
+  kind: shape
+  shape: board
+  width_mm: 210
+  height_mm: 210
+planning:
+  max_speed: 0.2
+controller:
+  type: impedance
+bounds:
+  # At this seed: true coverage 1.000, chamfer 0.37 mm,
+  # in band 0.969, largest 6.4 N.
+  truth_coverage: {min: 0.95}
+  truth_chamfer_mm: {max: 1.0}
+  pen_force_in_band_fraction_truth: {min: 0.85}
+  max_pen_force_n: {max: 20}
