@@ -99,6 +99,20 @@ TEST(Control, VelocityControllerFindsALowSheetAndKeepsTheTrueForceInItsBand) {
   EXPECT_GE(static_cast<double>(in_band) / ticks, 0.9);
 }
 
+// s: the longest run of logged ticks with the true force above the limit.
+double longestTrueForceAbove(const std::vector<test::ControlTick>& log, double limit) {
+  double longest = 0.0, start = -1.0;
+  for (const test::ControlTick& tick : log) {
+    if (tick.true_force > limit) {
+      if (start < 0) start = tick.time;
+      longest = std::max(longest, tick.time - start);
+    } else {
+      start = -1.0;
+    }
+  }
+  return longest;
+}
+
 TEST(Control, PenForceAboveTheLimitStopsTheDrawing) {
   // The position controller asked to draw 3 cm inside the paper presses
   // harder and harder: the guard stops it at the limit.
@@ -114,7 +128,45 @@ TEST(Control, PenForceAboveTheLimitStopsTheDrawing) {
   EXPECT_EQ(status, ControlStatus::kPenForceLimit);
   EXPECT_GT(last.estimated_force, SafetyConfig{}.pen_force_limit);
   EXPECT_LT(last.true_force, 30.0);
+  EXPECT_LT(longestTrueForceAbove(rig.log(), SafetyConfig{}.pen_force_limit), 0.05);
   EXPECT_EQ(last.mode, CommandMode::kPosition) << "the safe stop holds in position mode";
+}
+
+TEST(Control, TheGuardStopsAControllerPressingTooHardBeforeTheTrueForceStaysAboveTheLimit) {
+  // Algorithm 4 with a broken band (26-30 N) drives the pen ever deeper: the
+  // guard, on the force estimate, must stop it before the true force has
+  // been above the 20 N limit for 50 ms. Without the guard it presses on.
+  ControllerConfig config = configFor(ControllerType::kVelocity);
+  config.velocity.contact_force_min = 26.0;
+  config.velocity.contact_force_max = 30.0;
+  test::ControlRig rig(TwinConfig{}, config, kNominalSheet);
+  const Eigen::Vector3d a(-0.05, 0.0, -0.01), b(0.05, 0.0, 0.0);
+  rig.placePen(a);
+  std::vector<PenSample> samples;
+  test::appendSmoothMove(samples, a, Eigen::Vector3d(-0.05, 0.0, 0.0), 0.3);
+  test::appendLine(samples, Eigen::Vector3d(-0.05, 0.0, 0.0), b, 0.02, true);
+  const ControlStatus status = rig.run(samples);
+  const double limit = SafetyConfig{}.pen_force_limit;
+  double largest = 0.0;
+  for (const test::ControlTick& tick : rig.log()) largest = std::max(largest, tick.true_force);
+  const double above = longestTrueForceAbove(rig.log(), limit);
+  std::cout << "pressing for 26-30 N: stopped with " << statusName(status) << " after "
+            << rig.log().back().time - rig.log().front().time << " s; true force above " << limit
+            << " N for " << above * 1000 << " ms at most, largest " << largest << " N\n";
+  EXPECT_EQ(status, ControlStatus::kPenForceLimit);
+  EXPECT_LT(above, 0.05);
+  EXPECT_LT(largest, 30.0);
+
+  // The same with the guard's limit out of the way: the true force stays
+  // above 20 N, so the stop above is the guard's doing.
+  config.safety.pen_force_limit = 200.0;
+  test::ControlRig unguarded(TwinConfig{}, config, kNominalSheet);
+  unguarded.placePen(a);
+  unguarded.run(samples);
+  const double unguarded_above = longestTrueForceAbove(unguarded.log(), limit);
+  std::cout << "the same without the limit: true force above " << limit << " N for " << unguarded_above * 1000
+            << " ms\n";
+  EXPECT_GT(unguarded_above, 0.05);
 }
 
 // One synthetic tick of a controller just reset in the drawing-ready pose,

@@ -26,3 +26,7 @@ bounds:
   truth_chamfer_mm: {max: 0.8}
   pen_off_paper_fraction: {max: 0.02}
   max_pen_force_n: {max: 12}
+  # The guard: the true force never above the 20 N limit for 50 ms.
+  longest_over_force_limit_s: {max: 0.05}
+  # The force estimate against the truth.
+  pen_force_estimate_rms_error_n: {max: 1.0}

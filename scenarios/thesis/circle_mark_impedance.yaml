@@ -31,3 +31,7 @@ bounds:
   pen_force_in_band_fraction_truth: {min: 0.9}
   pen_force_estimate_rms_error_n: {max: 1.0}
   max_pen_force_n: {max: 20}
+  # The guard: the true force never above the 20 N limit for 50 ms.
+  longest_over_force_limit_s: {max: 0.05}
+  # Landing without a gap: the true ink starts at each stroke's first point.
+  truth_landing_missing_mm: {max: 0.5}

@@ -24,3 +24,9 @@ bounds:
   truth_coverage: {min: 0.97}
   truth_stroke_coverage: {min: 0.97}
   truth_chamfer_mm: {max: 0.7}
+  # The guard: the true force never above the 20 N limit for 50 ms.
+  longest_over_force_limit_s: {max: 0.05}
+  # The force estimate against the truth.
+  pen_force_estimate_rms_error_n: {max: 1.0}
+  # Landing without a gap: the true ink starts at each stroke's first point.
+  truth_landing_missing_mm: {max: 0.5}

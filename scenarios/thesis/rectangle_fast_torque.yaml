@@ -26,3 +26,5 @@ bounds:
   # drawing fails, and the regression test expects it to until the
   # controller draws.
   truth_coverage: {min: 0.5}
+  # The guard: the true force never above the 20 N limit for 50 ms.
+  longest_over_force_limit_s: {max: 0.05}

@@ -54,17 +54,30 @@ double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand&
 
 // N: the RMS of the estimate's error against the true force over the same
 // ticks as the truth's force in band; NaN when the pen never touched.
-double forceEstimateRmsError(const std::vector<SessionTick>& log) {
-  double sum = 0.0;
+// N: the controller's force estimate against the true force, from each
+// stroke's first true contact to its end (NaN without contact).
+struct ForceEstimateError {
+  double rms = std::nan("");
+  double peak = std::nan("");  // largest |estimate - truth|
+};
+
+ForceEstimateError forceEstimateError(const std::vector<SessionTick>& log) {
+  double sum = 0.0, peak = 0.0;
   int counted = 0;
   forEachTickAfterFirstTouch(
       log, [](const SessionTick& tick) { return tick.true_force > 0.0; },
       [&](const SessionTick& tick, bool) {
         const double error = tick.normal_force - tick.true_force;
         sum += error * error;
+        peak = std::max(peak, std::abs(error));
         ++counted;
       });
-  return counted ? std::sqrt(sum / counted) : std::nan("");
+  ForceEstimateError result;
+  if (counted) {
+    result.rms = std::sqrt(sum / counted);
+    result.peak = peak;
+  }
+  return result;
 }
 
 // s: the control period of the log, the median time between its ticks (0
@@ -223,7 +236,9 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["pen_force_in_band_fraction_estimate"] = forceInBandFraction(result.log, band, false);
   if (context.have_truth) {
     m["pen_force_in_band_fraction_truth"] = forceInBandFraction(result.log, band, true);
-    m["pen_force_estimate_rms_error_n"] = finiteOrNan(forceEstimateRmsError(result.log));
+    const ForceEstimateError estimate_error = forceEstimateError(result.log);
+    m["pen_force_estimate_rms_error_n"] = finiteOrNan(estimate_error.rms);
+    m["pen_force_estimate_peak_error_n"] = finiteOrNan(estimate_error.peak);
   }
   const double period = tickPeriod(result.log);
   const double force_limit =

@@ -359,6 +359,12 @@ std::vector<MetricInfo> buildTable() {
           .truth()
           .bound()
           .compare(),
+      Row("pen_force_estimate_peak_error_n", "N",
+          "largest |force estimate - true force| over the same ticks as pen_force_estimate_rms_error_n")
+          .lower()
+          .truth()
+          .bound()
+          .compare(),
       Row("longest_over_force_limit_s", "s",
           "longest continuous time the pen force was above the controller's pen_force_limit")
           .lower()
