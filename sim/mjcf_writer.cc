@@ -360,10 +360,11 @@ class Writer {
         // The felt tip's contact (README, "The felt tip on the paper").
         const double f = options_.pen_friction;
         const PenContactConfig& c = options_.pen_contact;
-        out << "    <pair geom1=\"" << pen << "\" geom2=\"" << surface << "\" condim=\"" << (c.solver_friction ? 3 : 1) << "\" friction=\""
-            << num(f) << " " << num(f) << " 0.005 0.0001 0.0001\" solref=\"" << num(c.time_constant) << " "
-            << num(c.damping_ratio) << "\" solimp=\"" << num(c.impedance_min) << " " << num(c.impedance_max)
-            << " " << num(c.impedance_width) << "\"/>\n";
+        out << "    <pair geom1=\"" << pen << "\" geom2=\"" << surface << "\" condim=\""
+            << (c.solver_friction ? 3 : 1) << "\" friction=\"" << num(f) << " " << num(f)
+            << " 0.005 0.0001 0.0001\" solref=\"" << num(c.time_constant) << " " << num(c.damping_ratio)
+            << "\" solimp=\"" << num(c.impedance_min) << " " << num(c.impedance_max) << " "
+            << num(c.impedance_width) << "\"/>\n";
       }
     }
     out << "  </contact>\n";

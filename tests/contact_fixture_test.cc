@@ -197,7 +197,6 @@ INSTANTIATE_TEST_SUITE_P(Speeds, ContactFixture, ::testing::Values(0.025, 0.05, 
                                   "_mm_per_s";
                          });
 
-
 // Why the friction is outside the solver: MuJoCo 2.2's own friction, on the
 // pyramidal cone at the same softness, lifts the sliding tip off the paper.
 TEST(ContactFixture, TheSolversPyramidalFrictionLiftsASlidingTip) {

@@ -151,8 +151,8 @@ TEST(Control, TheGuardStopsAControllerPressingTooHardBeforeTheTrueForceStaysAbov
   for (const test::ControlTick& tick : rig.log()) largest = std::max(largest, tick.true_force);
   const double above = longestTrueForceAbove(rig.log(), limit);
   std::cout << "pressing for 26-30 N: stopped with " << statusName(status) << " after "
-            << rig.log().back().time - rig.log().front().time << " s; true force above " << limit
-            << " N for " << above * 1000 << " ms at most, largest " << largest << " N\n";
+            << rig.log().back().time - rig.log().front().time << " s; true force above " << limit << " N for "
+            << above * 1000 << " ms at most, largest " << largest << " N\n";
   EXPECT_EQ(status, ControlStatus::kPenForceLimit);
   EXPECT_LT(above, 0.05);
   EXPECT_LT(largest, 30.0);

@@ -104,12 +104,12 @@ TEST(MetricTable, ATruthOnlyBoundDoesNotApplyWithoutTheTruth) {
 TEST(MetricTable, CompareTakesItsColumnsInTheTablesOrder) {
   std::vector<std::string> names;
   for (const MetricInfo* metric : comparedMetrics()) names.push_back(metric->name);
-  EXPECT_EQ(names, (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
-                                             "coverage", "spurious_ink", "truth_stroke_coverage",
-                                             "truth_breaks", "pen_force_in_band_fraction",
-                                             "pen_force_estimate_rms_error_n",
-                                             "pen_force_estimate_peak_error_n", "pen_lift_offs_per_s",
-                                             "pen_off_paper_fraction", "max_pen_force_n", "drawing_time_s"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"match_expected_planned", "match_expected_drawn", "chamfer_mm",
+                                      "coverage", "spurious_ink", "truth_stroke_coverage", "truth_breaks",
+                                      "pen_force_in_band_fraction", "pen_force_estimate_rms_error_n",
+                                      "pen_force_estimate_peak_error_n", "pen_lift_offs_per_s",
+                                      "pen_off_paper_fraction", "max_pen_force_n", "drawing_time_s"}));
 }
 
 TEST(ForceBand, EachControllerIsJudgedAroundItsOwnForce) {
