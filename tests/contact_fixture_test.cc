@@ -1,8 +1,9 @@
 // The felt tip on the paper with no controller: the drawing model's pen,
 // felt tip, paper and contact (written by the same MJCF writer) hung from a
 // carrier that presses it with a constant 4 N and drags it along the sheet
-// at constant speed. A contact that hops, chatters or rubs with the wrong
-// friction fails here, before any controller is blamed.
+// at constant speed, or pushed sideways. A contact that hops, chatters, rubs
+// with the wrong friction or lets a tip slide below mu N fails here, before
+// any controller is blamed. The friction is the twin's own, PenFriction.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -110,9 +111,9 @@ Drag drag(double speed, double carrier_mass, const MjcfOptions& options) {
   if (!options.pen_contact.solver_friction) coulomb = std::make_unique<PenFriction>(m, pen, mu);
 
   // Land and settle, then speed up over 50 ms and drag for a second. The
-  // steady part starts 0.3 s after the carrier reached its speed: the
-  // onset of sliding lifts the tip a little in MuJoCo's soft contact (see
-  // the README) and that transient is measured in the figures from start.
+  // steady part starts 0.3 s after the carrier reached its speed; the
+  // figures from the start include the onset of sliding, where MuJoCo's own
+  // solver friction lifts the tip (README, "The felt tip on the paper").
   const double settle = 0.3, ramp = 0.05, transient = 0.3;
   const double end = settle + ramp + transient + 1.0;
   // The carrier follows x(t) through a stiff servo (about 30 Hz for this
