@@ -211,8 +211,10 @@ TEST_F(CommandsTest, APassedRunsWallTimeCoversTheWholeProgramToItsLastFile) {
   // the sanitizers: the outer time is no lower bound.)
   EXPECT_GE(wall, modificationTime(out / "metrics.json") - started - 0.25)
       << "the wall time leaves out part of the run";
-  // It covers the report, and metrics.json is the last file written.
-  EXPECT_GE(wall + 0.011, modificationTime(out / "report.html") - started);
+  // It covers the report, and metrics.json is the last file written. The
+  // child starts a little after `started` (fork and exec: about 50 ms under
+  // the sanitizers on a busy machine), which the wall time does not count.
+  EXPECT_GE(wall + 0.25, modificationTime(out / "report.html") - started);
   for (const auto& entry : fs::directory_iterator(out)) {
     if (entry.path().filename() == kResultMarker) continue;  // marked before metrics.json
     EXPECT_LE(modificationTime(entry.path()), modificationTime(out / "metrics.json")) << entry.path();
