@@ -52,10 +52,9 @@ double forceInBandFraction(const std::vector<SessionTick>& log, const ForceBand&
   return counted ? static_cast<double>(inside) / counted : 0.0;
 }
 
-// N: the RMS of the estimate's error against the true force over the same
-// ticks as the truth's force in band; NaN when the pen never touched.
-// N: the controller's force estimate against the true force, from each
-// stroke's first true contact to its end (NaN without contact).
+// N: the controller's force estimate against the true force over the same
+// ticks as the truth's force in band (from each stroke's first true contact
+// to its end); NaN when the pen never touched.
 struct ForceEstimateError {
   double rms = std::nan("");
   double peak = std::nan("");  // largest |estimate - truth|
