@@ -103,8 +103,6 @@ endforeach()
 # status 2 when one is missed). Label "regression" marks the short ones,
 # "matrix" every scenario; `ctest -L regression` runs the first.
 if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
-  set(broken_torque_scenarios board_torque circle_fast_torque circle_mark_torque circle_slow_torque cross_torque
-                              rectangle_fast_torque rectangle_slow_torque smiley_torque)
   set(short_scenarios circle_fast_impedance smiley_impedance cross_torque circle_mark_impedance rectangle_fast_velocity)
   file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/thesis/*.yaml)
   file(GLOB double_speed_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/double_speed/*.yaml)
@@ -114,19 +112,8 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
       continue()
     endif()
     get_filename_component(name ${file} NAME_WE)
-    if(name IN_LIST broken_torque_scenarios)
-      # The thesis's torque gains press far too hard in the twin: a sheared
-      # scribble whose true ink covers far less than half the drawing, a
-      # broken drawing that fails its run. When the controller draws, these
-      # tests fail and move back to the plain list.
-      add_test(NAME regression.${name}
-               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;run;${file};--out;${CMAKE_BINARY_DIR}/regression/${name};--quiet"
-                       -DEXPECTED_EXIT=2 "-DEXPECTED_TEXT=truth_coverage = 0[. ]"
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-    else()
-      add_test(NAME regression.${name}
-               COMMAND baxter-draw run ${file} --out ${CMAKE_BINARY_DIR}/regression/${name} --quiet)
-    endif()
+    add_test(NAME regression.${name}
+             COMMAND baxter-draw run ${file} --out ${CMAKE_BINARY_DIR}/regression/${name} --quiet)
     set(labels matrix)
     if(name IN_LIST short_scenarios OR name STREQUAL "default")
       list(APPEND labels regression)
@@ -145,6 +132,11 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
   # A broken gain must make the best controller miss its bounds.
   baxter_expect(regression.broken_gain_misses_the_bounds 2 "bound missed: (chamfer_mm|coverage)"
                 run ${fixtures}/broken_gain.yaml --out ${out}/broken_gain --quiet)
+  # The thesis's torque gains with the damping read per second instead of
+  # per control cycle: the bounds the torque scenarios meet must fail.
+  baxter_expect(regression.a_torque_damping_read_per_second_fails 2
+                "bound missed: (truth_chamfer_mm|max_pen_force_n)"
+                run ${fixtures}/broken_torque_damping.yaml --out ${out}/broken_torque_damping --quiet)
   # A blank sheet fails the run, whatever the bounds.
   baxter_expect(regression.a_blank_drawing_fails 2 "the drawing is blank"
                 run ${fixtures}/blank_drawing.yaml --out ${out}/blank_drawing --quiet)

@@ -5,6 +5,7 @@
 // unreachable target; an update allocates nothing and takes microseconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -63,16 +64,20 @@ TEST(Control, JointTorqueControllerFollowsALineInTheAirWithTheThesisGains) {
   const LineFigures f = followLineInTheAir(rig);
   expectSafeRun(rig);
   // The thesis's Kp of 42 N·m/rad on s1, e0 and e1 against the gears' dry
-  // friction (1 to 2 N·m) and Baxter's 4 % gravity model error leave
-  // 0.02-0.05 rad per joint, i.e. centimetres at the pen: its lines end
-  // short, as the thesis saw. The wrist's Kv of 105, 91 and 28 N·m·s/rad
-  // (on 0.03, 0.06 and 0.0008 kg·m^2 of link inertia: faster than a 500 Hz
-  // loop can damp) ring at about 28 Hz in this twin, up to the 5 N·m clamp;
-  // with the series springs servoed (torque_mode_spring_gain) nothing damps
-  // them any more and the pen strays up to 24 mm off the line.
-  EXPECT_LT(f.worst_tracking, 0.040);
-  EXPECT_LT(f.worst_path, 0.030);
-  EXPECT_LT(f.final_error, 0.025);
+  // friction and Baxter's 4 % gravity model error leave millimetres at the
+  // pen: the line lags by about 15 mm and ends short by about 4 mm, as the
+  // thesis's torque lines did, but stays within 5 mm of the line. Its Kv,
+  // per 2 ms cycle, damp without ringing: no joint comes near the 5 N·m
+  // clamp. Read as N·m·s/rad the wrist's 105, 91 and 28 rang at the clamp
+  // and the pen strayed 24 mm off the line.
+  EXPECT_LT(f.worst_tracking, 0.025);
+  EXPECT_LT(f.worst_path, 0.0075);
+  EXPECT_LT(f.final_error, 0.0075);
+  EXPECT_GT(f.final_error, 0.001) << "the thesis's gains should leave the line's end short";
+  double largest = 0.0;
+  for (const test::ControlTick& tick : rig.log())
+    largest = std::max(largest, tick.torque.cwiseAbs().maxCoeff());
+  EXPECT_LT(largest, 0.5 * configFor(ControllerType::kJointTorque).joint_torque.torque_limit);
 }
 
 using test::drawTwoStrokesOnALowSheet;

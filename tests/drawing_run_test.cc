@@ -3,6 +3,8 @@
 // session loop, not through a copy of it in a test rig.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <vector>
 
 #include "mujoco_twin.h"
@@ -61,10 +63,12 @@ TEST(DrawingRun, TheScenariosSpeedRatioIsWhatThePositionControlledRobotReceives)
   ASSERT_TRUE(run.session.completed) << run.session.stop_reason;
   size_t at_scenario_ratio = 0;
   for (double ratio : robot.ratio_of_commands) at_scenario_ratio += ratio == 0.4;
-  // Every tick of the drawing went out at the scenario's ratio, and the
-  // moves between phases at their own (1).
-  EXPECT_EQ(at_scenario_ratio, samples);
-  EXPECT_GT(robot.ratio_of_commands.size(), samples);
+  // Every tick of the drawing (every sample, and the ticks the session held
+  // a settle sample) went out at the scenario's ratio, and the moves
+  // between phases at their own (1).
+  EXPECT_EQ(at_scenario_ratio, run.session.log.size());
+  EXPECT_GE(run.session.log.size(), samples);
+  EXPECT_GT(robot.ratio_of_commands.size(), run.session.log.size());
   EXPECT_EQ(robot.ratio_of_commands.back(), 1.0);
   EXPECT_EQ(run.metrics.value("backend", std::string()), twin.description());
   EXPECT_TRUE(run.metrics.contains("plane_position_error_mm"));  // the truth was used
@@ -120,6 +124,35 @@ TEST(DrawingRun, TheFinalPictureIsTakenCloseOverTheSheetOrFromTheInitialPoseSayi
     EXPECT_LT((state.left.position - twin.scene().poses().get("drawing_ready").left).cwiseAbs().maxCoeff(),
               0.01);
   }
+}
+
+// The thesis's torque gains leave the arm underdamped: after the pen-up
+// move it swings centimetres past its target. The session holds the pen
+// above the next stroke until the swing has died (PlanningConfig
+// settle_distance), so that the pen comes down at the stroke's first point
+// and not out of its swing, which throws it onto the paper at 18-20 N.
+double largestTrueForceOfTheTorqueCross(double settle_distance) {
+  Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/cross_torque.yaml");
+  scenario.planning.settle_distance = settle_distance;
+  MujocoTwin twin(scenario.twin);
+  DrawingRunSetup setup;
+  setup.robot = &twin;
+  setup.model = &twin.scene().robot();
+  setup.poses = &twin.scene().poses();
+  setup.truth = &twin;
+  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
+  EXPECT_TRUE(run.session.completed) << run.session.stop_reason;
+  double largest = 0.0;
+  for (const SessionTick& tick : run.session.log) largest = std::max(largest, tick.true_force);
+  return largest;
+}
+
+TEST(DrawingRun, TheTorqueArmWaitsAboveEachStrokeUntilItsSwingHasDied) {
+  const double held = largestTrueForceOfTheTorqueCross(PlanningConfig{}.settle_distance);
+  const double unheld = largestTrueForceOfTheTorqueCross(0.0);
+  std::cout << "largest true pen force: " << held << " N with the hold, " << unheld << " N without\n";
+  EXPECT_LT(held, 15.0);
+  EXPECT_GT(unheld, held + 3.0);
 }
 
 }  // namespace

@@ -104,8 +104,12 @@ ShapeFigures drawShape(ControllerType type, bool circle) {
   const Eigen::Vector3d up(0, 0, -0.02);
   rig.placePen(start + up);
   std::vector<PenSample> samples;
-  test::appendHold(samples, start + up, 0.4, false);
-  test::appendSmoothMove(samples, start + up, start, 0.4);
+  // Long enough for the thesis's torque gains, which leave the arm
+  // underdamped, to let the swing after the placement die and to come down
+  // without being thrown onto the paper (the session holds the pen above
+  // each stroke for them, PlanningConfig::settle_distance).
+  test::appendHold(samples, start + up, 1.5, false);
+  test::appendSmoothMove(samples, start + up, start, 1.0);
   test::appendHold(samples, start, 0.2, false);
   const std::size_t shape_start = samples.size();
   samples.insert(samples.end(), shape.begin(), shape.end());
@@ -191,6 +195,8 @@ TEST_P(ThesisShapes, FastRectangle) {
       break;
     case ControllerType::kJointTorque:  // the thesis's: corners cut, sides inclined
       EXPECT_GT(f.corner_rounding, 0.003);
+      EXPECT_GT(f.inked, 0.9);
+      EXPECT_LT(f.max_force, 20.0);
       break;
     case ControllerType::kImpedance:
       EXPECT_GT(f.inked, 0.95);
@@ -212,12 +218,12 @@ TEST_P(ThesisShapes, FastCircle) {
       EXPECT_NEAR(f.mean_radius, 0.05, 0.002);
       break;
     case ControllerType::kJointTorque:
-      // The thesis saw fast circles smaller than asked. With the series
-      // springs servoed, its wrist damping rings up to the torque clamp and
-      // the pen scribbles (README, "The four controllers"): when it draws a
-      // circle again, this fails and the thesis's bound (mean radius 30 to
-      // 48 mm) comes back.
-      EXPECT_GT(f.worst_path, 0.02);
+      // The thesis saw fast circles smaller than asked: the lag of its
+      // torque gains draws the circle inside the one asked for.
+      EXPECT_GT(f.mean_radius, 0.030);
+      EXPECT_LT(f.mean_radius, 0.048);
+      EXPECT_GT(f.inked, 0.9);
+      EXPECT_LT(f.max_force, 20.0);
       break;
     case ControllerType::kImpedance:
       EXPECT_NEAR(f.mean_radius, 0.05, 0.001);

@@ -449,7 +449,7 @@ TEST(StrokePlan, LongPlansAreRefusedUnlessAllowed) {
   few.allow_long_plans = true;
   EXPECT_EQ(planStrokes("shape:smiley", few).strokes.size(), 4u);
   StrokePlanConfig quick;
-  quick.max_plan_duration = 10.0;  // s; the smiley takes 26 s
+  quick.max_plan_duration = 10.0;  // s; the smiley takes 27 s
   EXPECT_EQ(
       errorOf([&] { planStrokes("shape:smiley", quick); }),
       "shape:smiley: the drawing would take at least 19 s (4 strokes, 873.3 mm pen down), more than the "
@@ -459,7 +459,7 @@ TEST(StrokePlan, LongPlansAreRefusedUnlessAllowed) {
   // The estimate is a lower bound; the timed duration is held to it too.
   quick.allow_long_plans = false;
   quick.max_plan_duration = 24.0;
-  EXPECT_NE(errorOf([&] { planStrokes("shape:smiley", quick); }).find("the drawing would take 26 s"),
+  EXPECT_NE(errorOf([&] { planStrokes("shape:smiley", quick); }).find("the drawing would take 27 s"),
             std::string::npos);
 }
 

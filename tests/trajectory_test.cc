@@ -154,6 +154,37 @@ TEST(TrajectoryTiming, PenLiftsBetweenStrokes) {
   EXPECT_NEAR(highest, -0.04, 1e-9);
 }
 
+// Between strokes the pen comes to rest above the next stroke's first
+// point, at the hover height after the move across and at the landing
+// height before the landing: the samples where the session may hold the
+// pen until the arm has caught up. The first stroke has no move across.
+TEST(TrajectoryTiming, ThePenComesToRestAboveEachStrokeWhereTheSessionMayWait) {
+  const StrokeTimingConfig config;
+  const std::vector<Stroke> strokes = mixedDrawing();
+  const PenTrajectory trajectory = timeStrokes(strokes, config);
+  std::vector<std::vector<Eigen::Vector3d>> rests(strokes.size());
+  int next_stroke = 0;
+  for (const PenSample& sample : trajectory.samples) {
+    if (sample.drawing) next_stroke = sample.stroke + 1;
+    if (!sample.settle) continue;
+    EXPECT_FALSE(sample.drawing);
+    EXPECT_EQ(sample.velocity.norm(), 0.0) << "at rest";
+    ASSERT_LT(next_stroke, static_cast<int>(strokes.size()));
+    rests[next_stroke].push_back(sample.position);
+  }
+  for (size_t i = 0; i < strokes.size(); ++i) {
+    const Eigen::Vector2d first = strokes[i].points.front();
+    const std::vector<double> heights = i == 0
+                                            ? std::vector<double>{config.landing_height}
+                                            : std::vector<double>{config.hover_height, config.landing_height};
+    ASSERT_EQ(rests[i].size(), heights.size()) << "stroke " << i + 1;
+    for (size_t k = 0; k < heights.size(); ++k) {
+      EXPECT_NEAR((rests[i][k].head<2>() - first).norm(), 0.0, 1e-12) << "stroke " << i + 1;
+      EXPECT_NEAR(-rests[i][k].z(), heights[k], 1e-12) << "stroke " << i + 1;
+    }
+  }
+}
+
 TEST(TrajectoryTiming, ThesisOnePointPerTickAtTheMaximumSpeed) {
   StrokeTimingConfig config;
   config.method = TimingMethod::kThesisConstantSpeed;

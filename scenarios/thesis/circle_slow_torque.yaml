@@ -15,15 +15,17 @@ controller:
 bounds:
   # The final picture close over the sheet (session.final_picture).
   final_picture_mm_per_px: {max: 0.7}
-  # Regression bounds from a run at this seed, with room for small changes.
-  chamfer_mm: {max: 20.4}
-  coverage: {min: 0.00}
-  planned_chamfer_mm: {max: 17.4}
   plane_position_error_mm: {max: 2}
-  # The twin's true ink. The thesis's torque gains press far too hard and
-  # draw a sheared scribble (true coverage 0.08 at this seed): a broken
-  # drawing fails, and the regression test expects it to until the
-  # controller draws.
-  truth_coverage: {min: 0.5}
-  # The guard: the true force never above the 20 N limit for 50 ms.
+  # The thesis's torque gains (damping per 2 ms cycle, README "The joint
+  # torque controller") draw the shape a few millimetres off and short, as
+  # the thesis saw: true chamfer 6.38-7.14 mm over seeds 1-3, so coverage
+  # within a millimetre is not asked. A broken gain (the damping read per
+  # second) scribbles at 8-27 mm and presses 26-35 N.
+  truth_chamfer_mm: {max: 9.5}
+  chamfer_mm: {max: 9.5}
+  planned_chamfer_mm: {max: 9.5}
+  # A felt tip survives it (12.5 N at most over seeds 1-3), and the guard
+  # never lets the true force stay above the 20 N limit.
+  max_pen_force_n: {max: 20}
   longest_over_force_limit_s: {max: 0.05}
+  pen_force_estimate_rms_error_n: {max: 1}

@@ -198,10 +198,27 @@ struct JointTorqueConfig {
   // the e1 value garbled; 42 is used: the text calls only s1 soft, e1 has the
   // same Kv as e0 (28), and every other Kp is a multiple of 14.
   JointGains stiffness{98, 42, 42, 42, 168, 112, 56};
-  JointGains damping{8, 14, 28, 28, 105, 91, 28};  // N·m·s/rad
+  // N·m per (rad per velocity_period): the thesis's Kv as printed.
+  JointGains damping{8, 14, 28, 28, 105, 91, 28};
+  // s. The thesis's joint velocity is the difference of successive joint
+  // positions of its 500 Hz loop, rad per 2 ms, not rad/s: Kv times this
+  // period is the damping in N·m·s/rad (0.016-0.21). That is the range of
+  // Rethink's own joint-spring example for Baxter's torque mode (damping
+  // 0.1 by default, at most 1-10), where the printed values read as
+  // N·m·s/rad (8-105) brake the wrist's 0.0008-0.06 kg·m² within 0.03-3 ms
+  // and ring at the torque limit at any loop rate Baxter offers (README,
+  // "The joint torque controller's damping"). 1 reads Kv as N·m·s/rad.
+  double velocity_period = 0.002;
   // N pushing the pen into the paper while drawing (the thesis's Fz = -4 N,
   // whose sheet z points out of the paper).
   double pen_push_force = 4.0;
+  // The thesis does not say how the push comes in. A step of 4 N through J'
+  // when the stroke starts throws a pen that still lags centimetres above
+  // the paper down onto it (14-17 N peaks). It grows instead as the target
+  // comes down the last push_ramp_height above the paper (m), and changes
+  // by at most pen_push_force per push_ramp_time (s).
+  double push_ramp_height = 0.01;
+  double push_ramp_time = 0.2;
   double torque_limit = 5.0;  // N·m, every joint
   // s, first-order low-pass on the finite-difference joint velocities (the
   // thesis mentions filters of unknown characteristics on them).
@@ -214,7 +231,10 @@ struct JointTorqueConfig {
   void serialize(Archive& a) {
     a.numbers("stiffness", stiffness, 0, 5000);
     a.numbers("damping", damping, 0, 1000);
+    a.number("velocity_period", velocity_period, 1e-4, 1);
     a.number("pen_push_force", pen_push_force, 0, 50);
+    a.number("push_ramp_height", push_ramp_height, 0, 0.3);
+    a.number("push_ramp_time", push_ramp_time, 0, 5);
     a.number("torque_limit", torque_limit, 0, 50);
     a.number("velocity_filter_time_constant", velocity_filter_time_constant, 0, 1);
     a.boolean("robot_compensates_gravity", robot_compensates_gravity);

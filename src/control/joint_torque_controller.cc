@@ -1,5 +1,6 @@
 #include "control/joint_torque_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace baxter {
@@ -18,6 +19,7 @@ void JointTorqueController::resetLaw(const RobotState& state) {
   ik_.reset(state.right.position);
   previous_position_ = state.right.position;
   velocity_.setZero();
+  push_ = 0.0;
 }
 
 ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const ArmTerms& terms,
@@ -38,10 +40,21 @@ ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const
   }
   const JointVector& dq = velocity_;
 
-  JointVector torque = stiffness_.cwiseProduct(q_desired - q) - damping_.cwiseProduct(dq);
-  if (input.target.drawing) {
+  JointVector torque = stiffness_.cwiseProduct(q_desired - q) - c.velocity_period * damping_.cwiseProduct(dq);
+  double wanted_push = c.pen_push_force;
+  if (!input.target.drawing) {
+    // Target height above the (estimated) paper, m.
+    const double height = -(input.rMo.inverse() * input.target.position).z();
+    wanted_push = c.push_ramp_height > 0 && height < c.push_ramp_height
+                      ? c.pen_push_force * std::max(0.0, 1.0 - height / c.push_ramp_height)
+                      : 0.0;
+  }
+  const double push_step =
+      c.push_ramp_time > 0 ? c.pen_push_force * input.period / c.push_ramp_time : c.pen_push_force;
+  push_ = std::clamp(wanted_push, push_ - push_step, push_ + push_step);
+  if (push_ > 0) {
     Eigen::Matrix<double, 6, 1> push = Eigen::Matrix<double, 6, 1>::Zero();
-    push.head<3>() = c.pen_push_force * input.rMo.linear().col(2);
+    push.head<3>() = push_ * input.rMo.linear().col(2);
     torque += terms.jacobian.transpose() * push;
   }
   if (!c.robot_compensates_gravity) torque += terms.gravity;

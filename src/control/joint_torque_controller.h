@@ -33,6 +33,7 @@ class JointTorqueController : public GuardedController {
   JointVector stiffness_, damping_;
   JointVector previous_position_ = JointVector::Zero();
   JointVector velocity_ = JointVector::Zero();  // rad/s, filtered
+  double push_ = 0.0;                           // N, the push ramped towards pen_push_force
 };
 
 }  // namespace baxter

@@ -17,6 +17,10 @@ struct PenSample {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, sheet frame
   bool drawing = false;                                // true while the pen should be on the paper
   int stroke = -1;                                     // index of the stroke being drawn, -1 between strokes
+  // At rest above the paper before a landing: the session holds this sample
+  // until the pen has caught up with it (SessionConfig::settle_distance),
+  // so that an arm that lags or swings comes down where and how it should.
+  bool settle = false;
 };
 
 // The whole motion, sampled at the control period.

@@ -242,12 +242,24 @@ PenTrajectory timeWithSpeedProfile(const std::vector<Stroke>& strokes, const Str
     } else {
       points = {above(to.points.front(), c.hover_height)};
     }
+    // To rest where the session may wait for the arm (PenSample::settle).
+    auto toRest = [&] {
+      const size_t before = trajectory.samples.size();
+      appendMotion(trajectory, planMotion(points, speeds, c.travel_corner_deviation, a), false, -1, -1);
+      if (trajectory.samples.size() > before) trajectory.samples.back().settle = true;
+      points = {points.back()};
+      speeds.clear();
+    };
     if (from) {
+      // Up and across to the hover point above the next stroke.
       points.push_back(above(to.points.front(), c.hover_height));
       speeds.push_back(up_speed);
+      toRest();
     }
     points.push_back(above(to.points.front(), c.landing_height));
     speeds.push_back(up_speed);
+    // Down to the landing height, then straight down at the landing speed.
+    if (c.landing_height > 0) toRest();
     points.push_back(onPaper(to.points.front()));
     speeds.push_back(landing_speed);
     appendMotion(trajectory, planMotion(points, speeds, c.travel_corner_deviation, a), false, -1, to_index);

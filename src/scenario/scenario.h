@@ -87,6 +87,12 @@ struct PlanningConfig {
   double landing_speed = 0.02;                        // m/s
   double travel_corner_deviation = 0.01;              // m
   double max_step = 0.001;                            // m between samples
+  // Between strokes the pen waits above the next stroke's first point, at
+  // the hover and the landing height, until it has stayed within
+  // settle_distance of its target (and slower than 1 cm/s) for 0.1 s, at
+  // most settle_timeout (session/drawing_session.h). 0: never waits.
+  double settle_distance = 0.01;  // m
+  double settle_timeout = 2.0;    // s
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -101,6 +107,8 @@ struct PlanningConfig {
     a.number("landing_speed", landing_speed, 0.001, 0.5);
     a.number("travel_corner_deviation", travel_corner_deviation, 0, 0.1);
     a.number("max_step", max_step, 1e-5, 0.01);
+    a.number("settle_distance", settle_distance, 0, 0.1);
+    a.number("settle_timeout", settle_timeout, 0, 30);
   }
 
   static constexpr std::pair<TimingMethod, const char*> kTimingNames[] = {

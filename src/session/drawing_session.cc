@@ -269,14 +269,35 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     ControlOutput output;
     input.rMo = rMo;
     input.period = robot_.controlPeriod();
-    result.log.reserve(trajectory.samples.size());
+    size_t settle_points = 0;
+    for (const PenSample& sample : trajectory.samples) settle_points += sample.settle ? 1 : 0;
+    const size_t settle_ticks = static_cast<size_t>(config_.settle_timeout / robot_.controlPeriod()) + 1;
+    result.log.reserve(trajectory.samples.size() + settle_points * settle_ticks);
     drawing_start = robot_.time();
     drawing = true;
     const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
     result.completed = true;
-    for (size_t i = 0; i < trajectory.samples.size(); ++i) {
+    double settling_since = -1.0;   // robot time the current settle sample was first held
+    double caught_up_since = -1.0;  // robot time the pen last came within the settle bounds
+    for (size_t i = 0; i < trajectory.samples.size();) {
       const PenSample& sample = trajectory.samples[i];
       readChecked(input.state);
+      bool hold_sample = false;  // a settle sample, held until the pen has caught up
+      if (sample.settle && config_.settle_distance > 0) {
+        if (settling_since < 0) settling_since = input.state.time;
+        const double distance =
+            (input.state.endpoint.pose.translation() - toRobotFrame(sample, rMo).position).norm();
+        const bool caught_up = distance <= config_.settle_distance &&
+                               input.state.endpoint.twist.head<3>().norm() <= config_.settle_speed;
+        if (!caught_up) {
+          caught_up_since = -1.0;
+        } else if (caught_up_since < 0) {
+          caught_up_since = input.state.time;
+        }
+        const bool settled = caught_up && input.state.time - caught_up_since >= config_.settle_dwell;
+        hold_sample = !settled && input.state.time - settling_since < config_.settle_timeout;
+      }
+      if (!hold_sample) settling_since = caught_up_since = -1.0;
       input.target = toRobotFrame(sample, rMo);
       controller.update(input, output);
       if (output.status != ControlStatus::kOk) {
@@ -308,9 +329,10 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
       tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
       tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_detection_force;
       result.log.push_back(tick);
-      if (progress && i % report_every == 0) {
+      if (progress && i % report_every == 0 && !hold_sample) {
         progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
       }
+      if (!hold_sample) ++i;
     }
     result.drawing_time_s = robot_.time() - drawing_start;
     drawing = false;

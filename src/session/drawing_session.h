@@ -44,7 +44,19 @@ struct SessionConfig {
   int ink_threshold = 150;               // grey level below which the front view is ink
   double move_joint_speed = 0.4;         // rad/s, the largest joint speed of moves between phases
   double settle_time = 0.5;              // s, held after each move
-  ForceBand pen_force_band;              // the band the pen force is judged against (penForceBand)
+  // Between strokes the trajectory comes to rest above the next stroke's
+  // first point, at the hover and at the landing height (PenSample::settle):
+  // the session holds each of those targets until the measured pen tip has
+  // stayed within settle_distance of it and slower than settle_speed for
+  // settle_dwell, for at most settle_timeout. An arm that lags and swings
+  // (the thesis's torque gains) otherwise comes down on the paper out of
+  // its swing, centimetres from where it should. settle_distance 0: never
+  // waits.
+  double settle_distance = 0.01;  // m
+  double settle_speed = 0.01;     // m/s
+  double settle_dwell = 0.1;      // s
+  double settle_timeout = 2.0;    // s
+  ForceBand pen_force_band;       // the band the pen force is judged against (penForceBand)
   // N: without the simulation's truth, the pen counts as touching while the
   // controller's force estimate is above this.
   double contact_detection_force = 1.75;
