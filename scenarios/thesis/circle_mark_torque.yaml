@@ -17,8 +17,8 @@ bounds:
   final_picture_mm_per_px: {max: 0.7}
   plane_position_error_mm: {max: 2}
   # The thesis's torque gains (damping per 2 ms cycle, README "The joint
-  # torque controller") draw the shape a few millimetres off and short, as
-  # the thesis saw: true chamfer 7.26-8.23 mm over seeds 1-3, so coverage
+  # torque controller's damping") draw the shape a few millimetres off and
+  # short, as the thesis saw: true chamfer 7.26-8.23 mm over seeds 1-3, so coverage
   # within a millimetre is not asked. A broken gain (the damping read per
   # second) scribbles at 8-27 mm and presses 26-35 N.
   truth_chamfer_mm: {max: 11}
