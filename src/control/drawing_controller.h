@@ -35,6 +35,19 @@ struct ControlInput {
 
 // What a controller gives back each tick, with what it computed on the way
 // (for the logs and plots of a drawing).
+// The target moved depth (m) into the paper, along the believed sheet's
+// normal (rMo's z), its feed-forward velocity with the depth's rate (m/s):
+// a controller's own offset from the planned reference (eq. 24's
+// x_{t+1} - x_t is then the shifted reference's own step).
+inline PenTarget shiftedIntoThePaper(const PenTarget& target, const Eigen::Isometry3d& rMo, double depth,
+                                     double depth_rate) {
+  const Eigen::Vector3d normal = rMo.linear().col(2);
+  PenTarget shifted = target;
+  shifted.position += depth * normal;
+  shifted.velocity += depth_rate * normal;
+  return shifted;
+}
+
 struct ControlOutput {
   ArmCommand command;  // for the right arm
   ControlStatus status = ControlStatus::kOk;

@@ -26,10 +26,8 @@ ControlStatus PositionController::computeLaw(const ControlInput& input, const Ar
       c.press_ramp_time > 0 ? c.press_depth * input.period / c.press_ramp_time : c.press_depth;
   const double previous = depth_;
   depth_ = std::clamp(wanted, depth_ - step, depth_ + step);
-  const Eigen::Vector3d normal = input.rMo.linear().col(2);  // into the paper
-  PenTarget target = input.target;
-  target.position += depth_ * normal;
-  target.velocity += (depth_ - previous) / input.period * normal;
+  const PenTarget target =
+      shiftedIntoThePaper(input.target, input.rMo, depth_, (depth_ - previous) / input.period);
   if (!ik_.step(target, input.period)) return ControlStatus::kNonFiniteValue;
   output.desired_position = ik_.state().position;
   output.height_offset = depth_;

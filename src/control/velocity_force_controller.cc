@@ -37,13 +37,10 @@ ControlStatus VelocityForceController::computeLaw(const ControlInput& input, con
     offset_ = adaptHeightOffset(offset_, force.pressingForce(), adapt, pen_up, force.measurementStep());
   }
   // The adapted reference; its feed-forward velocity (eq. 24) includes the
-  // shift, since x_{t+1} - x_t is the adapted reference's own step.
-  const Eigen::Vector3d normal = input.rMo.linear().col(2);
-  PenTarget target = input.target;
-  target.position += offset_ * normal;
-  if (!pen_up || adapt.keep_offset_between_strokes) {
-    target.velocity += (offset_ - previous) / input.period * normal;
-  }
+  // shift (not its reset to 0 between strokes).
+  const bool shift_moves = !pen_up || adapt.keep_offset_between_strokes;
+  const PenTarget target = shiftedIntoThePaper(input.target, input.rMo, offset_,
+                                               shift_moves ? (offset_ - previous) / input.period : 0.0);
   if (!ik_.step(target, input.period)) return ControlStatus::kNonFiniteValue;
   output.desired_position = ik_.state().position;
   output.height_offset = offset_;
