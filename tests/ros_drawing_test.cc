@@ -146,6 +146,9 @@ TEST(RosFaults, ADryRunSendsNoCommand) {
     high = std::max(high, value);
   }
   EXPECT_LT(high - low, 0.002) << "right_s0 moved from " << low << " to " << high << " rad";
+  // Nothing moves, so nothing is waited for above the strokes.
+  const std::string effective = test::readFile(folder / "out" / "scenario.yaml");
+  EXPECT_NE(effective.find("settle_distance: 0\n"), std::string::npos) << effective;
 }
 
 TEST(RosFaults, ASilentCameraStopsTheRobot) {

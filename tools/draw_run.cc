@@ -159,6 +159,12 @@ RunOutcome runScenario(const RunOptions& options) {
     scenario.twin.seed = static_cast<std::uint64_t>(*options.seed);
     scenario.effective["seed"] = *options.seed;
   }
+  if (options.dry_run) {
+    // The robot does not move: waiting above each stroke for it to settle
+    // would only run into the timeout, stroke after stroke.
+    scenario.planning.settle_distance = 0.0;
+    scenario.effective["planning"]["settle_distance"] = 0.0;
+  }
   // The folder is checked before any work, so that nothing is lost.
   const std::string target = checkResultTarget(options.out_dir);
   std::map<std::string, double> phases;
