@@ -46,17 +46,24 @@ class RecordingBackend : public RobotBackend {
   double ratio_ = -1.0;  // none set yet
 };
 
+// A drawing run on the twin through robot (the twin itself or a backend
+// in front of it), with the twin's model, poses and truth.
+DrawingRunSetup twinSetup(RobotBackend& robot, MujocoTwin& twin) {
+  DrawingRunSetup setup;
+  setup.robot = &robot;
+  setup.model = &twin.scene().robot();
+  setup.poses = &twin.scene().poses();
+  setup.truth = &twin;
+  return setup;
+}
+
 TEST(DrawingRun, TheScenariosSpeedRatioIsWhatThePositionControlledRobotReceives) {
   Scenario scenario =
       loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/circle_mark_position.yaml");
   scenario.controller.position.speed_ratio = 0.4;
   MujocoTwin twin(scenario.twin);
   RecordingBackend robot(twin);
-  DrawingRunSetup setup;
-  setup.robot = &robot;
-  setup.model = &twin.scene().robot();
-  setup.poses = &twin.scene().poses();
-  setup.truth = &twin;
+  const DrawingRunSetup setup = twinSetup(robot, twin);
   StrokePlan plan = planScenario(scenario);
   const size_t samples = plan.trajectory.samples.size();
   const DrawingRunResult run = runDrawing(scenario, std::move(plan), setup);
@@ -98,11 +105,7 @@ TEST(DrawingRun, TheFinalPictureIsTakenCloseOverTheSheetOrFromTheInitialPoseSayi
     MujocoTwin twin(scenario.twin);
     RecordingBackend robot(twin);
     robot.refuse_camera_modes = c.refuse;
-    DrawingRunSetup setup;
-    setup.robot = &robot;
-    setup.model = &twin.scene().robot();
-    setup.poses = &twin.scene().poses();
-    setup.truth = &twin;
+    const DrawingRunSetup setup = twinSetup(robot, twin);
     const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
     ASSERT_TRUE(run.session.completed) << run.session.stop_reason;
     EXPECT_EQ(run.metrics.value("final_picture_pose", std::string()), c.pose);
@@ -135,11 +138,7 @@ double largestTrueForceOfTheTorqueCross(double settle_distance) {
   Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/cross_torque.yaml");
   scenario.planning.settle_distance = settle_distance;
   MujocoTwin twin(scenario.twin);
-  DrawingRunSetup setup;
-  setup.robot = &twin;
-  setup.model = &twin.scene().robot();
-  setup.poses = &twin.scene().poses();
-  setup.truth = &twin;
+  const DrawingRunSetup setup = twinSetup(twin, twin);
   const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
   EXPECT_TRUE(run.session.completed) << run.session.stop_reason;
   double largest = 0.0;
