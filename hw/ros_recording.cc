@@ -146,11 +146,11 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
   writeFrame(bag, time, kCameraBeforeTopic, kCameraBeforeInfoTopic, result.camera_before);
   writeFrame(bag, time, kCameraAfterTopic, kCameraAfterInfoTopic, result.camera_after);
 
-  nlohmann::json outcome{{"completed", result.completed},
-                         {"stop_reason", result.stop_reason},
-                         {"robot_fault", result.robot_fault},
-                         {"drawing_time_s", result.drawing_time_s},
-                         {"session_time_s", result.session_time_s}};
+  nlohmann::json outcome{
+      {"completed", result.completed},          {"stop_reason", result.stop_reason},
+      {"robot_fault", result.robot_fault},      {"drawing_time_s", result.drawing_time_s},
+      {"settle_wait_s", result.settle_wait_s},  {"settle_timeouts", result.settle_timeouts},
+      {"session_time_s", result.session_time_s}};
   outcome["failure"] = failureName(result.failure);
   // What a search that did not find the dots saw, for its picture.
   nlohmann::json candidates = nlohmann::json::array();
@@ -270,6 +270,8 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
         }
       }
       record.result.drawing_time_s = o.value("drawing_time_s", 0.0);
+      record.result.settle_wait_s = o.value("settle_wait_s", 0.0);
+      record.result.settle_timeouts = o.value("settle_timeouts", 0);
       record.result.session_time_s = o.value("session_time_s", 0.0);
       have[4] = true;
     } else if (topic == kCameraBeforeTopic || topic == kCameraAfterTopic) {

@@ -134,24 +134,41 @@ TEST(DrawingRun, TheFinalPictureIsTakenCloseOverTheSheetOrFromTheInitialPoseSayi
 // above the next stroke until the swing has died (PlanningConfig
 // settle_distance), so that the pen comes down at the stroke's first point
 // and not out of its swing, which throws it onto the paper at 18-20 N.
-double largestTrueForceOfTheTorqueCross(double settle_distance) {
+struct TorqueCross {
+  double largest_force = 0.0;  // N, true
+  double settle_wait = 0.0;    // s
+  int settle_timeouts = 0;
+};
+
+TorqueCross drawTheTorqueCross(double settle_distance) {
   Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/cross_torque.yaml");
   scenario.planning.settle_distance = settle_distance;
   MujocoTwin twin(scenario.twin);
-  const DrawingRunSetup setup = twinSetup(twin, twin);
-  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
+  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), twinSetup(twin, twin));
   EXPECT_TRUE(run.session.completed) << run.session.stop_reason;
-  double largest = 0.0;
-  for (const SessionTick& tick : run.session.log) largest = std::max(largest, tick.true_force);
-  return largest;
+  TorqueCross figures;
+  for (const SessionTick& tick : run.session.log) {
+    figures.largest_force = std::max(figures.largest_force, tick.true_force);
+  }
+  figures.settle_wait = run.session.settle_wait_s;
+  figures.settle_timeouts = run.session.settle_timeouts;
+  EXPECT_EQ(run.metrics.value("settle_wait_s", -1.0), figures.settle_wait);
+  return figures;
 }
 
 TEST(DrawingRun, TheTorqueArmWaitsAboveEachStrokeUntilItsSwingHasDied) {
-  const double held = largestTrueForceOfTheTorqueCross(PlanningConfig{}.settle_distance);
-  const double unheld = largestTrueForceOfTheTorqueCross(0.0);
-  std::cout << "largest true pen force: " << held << " N with the hold, " << unheld << " N without\n";
-  EXPECT_LT(held, 15.0);
-  EXPECT_GT(unheld, held + 3.0);
+  const TorqueCross held = drawTheTorqueCross(PlanningConfig{}.settle_distance);
+  const TorqueCross unheld = drawTheTorqueCross(0.0);
+  std::cout << "largest true pen force: " << held.largest_force << " N with the hold (" << held.settle_wait
+            << " s of waits, " << held.settle_timeouts << " timed out), " << unheld.largest_force
+            << " N without\n";
+  EXPECT_LT(held.largest_force, 15.0);
+  EXPECT_GT(unheld.largest_force, held.largest_force + 3.0);
+  // Three holds (above the first stroke, above and at the landing height
+  // of the second), each longer than the 0.1 s dwell, none timed out.
+  EXPECT_GT(held.settle_wait, 0.5);
+  EXPECT_EQ(held.settle_timeouts, 0);
+  EXPECT_EQ(unheld.settle_wait, 0.0);
 }
 
 }  // namespace

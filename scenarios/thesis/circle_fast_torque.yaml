@@ -29,3 +29,6 @@ bounds:
   max_pen_force_n: {max: 20}
   longest_over_force_limit_s: {max: 0.05}
   pen_force_estimate_rms_error_n: {max: 1}
+  # The pen waits above each stroke until the swing has died, never
+  # running into the 2 s timeout.
+  settle_timeouts: {max: 0}

@@ -403,6 +403,16 @@ std::vector<MetricInfo> buildTable() {
       Row("score", "", kDrawingScoreFormula).higher(),
       // Time.
       Row("drawing_time_s", "s", "robot time spent following the trajectory").bound().compare(),
+      Row("settle_wait_s", "s",
+          "of drawing_time_s, the time the pen was held above the strokes until the arm had settled "
+          "(planning.settle_distance)")
+          .lower()
+          .bound(),
+      Row("settle_timeouts", "",
+          "holds above a stroke that ran into planning.settle_timeout: the pen came down before the arm had "
+          "settled")
+          .lower()
+          .bound(),
       Row("sim_time_s", "s", "robot time of the whole session"),
       Row("wall_time_s", "s",
           "wall-clock time of the whole run, from the program's start to just before metrics.json, the last "

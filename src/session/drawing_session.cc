@@ -269,10 +269,14 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     ControlOutput output;
     input.rMo = rMo;
     input.period = robot_.controlPeriod();
+    // Room in the log for every hold to run into its timeout, up to a
+    // minute of holds in all (past that a long hold may grow the log).
     size_t settle_points = 0;
     for (const PenSample& sample : trajectory.samples) settle_points += sample.settle ? 1 : 0;
-    const size_t settle_ticks = static_cast<size_t>(config_.settle_timeout / robot_.controlPeriod()) + 1;
-    result.log.reserve(trajectory.samples.size() + settle_points * settle_ticks);
+    const double period = robot_.controlPeriod();
+    const size_t settle_ticks = static_cast<size_t>(config_.settle_timeout / period) + 1;
+    result.log.reserve(trajectory.samples.size() +
+                       std::min(settle_points * settle_ticks, static_cast<size_t>(60.0 / period)));
     drawing_start = robot_.time();
     drawing = true;
     const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
@@ -295,7 +299,10 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
           caught_up_since = input.state.time;
         }
         const bool settled = caught_up && input.state.time - caught_up_since >= config_.settle_dwell;
-        hold_sample = !settled && input.state.time - settling_since < config_.settle_timeout;
+        const bool timed_out = input.state.time - settling_since >= config_.settle_timeout;
+        hold_sample = !settled && !timed_out;
+        if (hold_sample) result.settle_wait_s += period;
+        if (!settled && timed_out) ++result.settle_timeouts;
       }
       if (!hold_sample) settling_since = caught_up_since = -1.0;
       input.target = toRobotFrame(sample, rMo);

@@ -160,6 +160,11 @@ struct SessionResult {
   DrawingComparison input_vs_planned, input_vs_drawn, input_vs_truth;
   double drawing_time_s = 0.0;  // robot time spent following the trajectory
   double session_time_s = 0.0;  // robot time of the whole session
+  // Of drawing_time_s, the time held above the strokes for the arm to settle
+  // (SessionConfig::settle_distance), and how many of those holds ran into
+  // settle_timeout.
+  double settle_wait_s = 0.0;
+  int settle_timeouts = 0;
 };
 
 class DrawingSession {
