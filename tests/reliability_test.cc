@@ -232,6 +232,23 @@ TEST_F(ReliabilityTest, ChildExitStatusesAndSignalsAreReported) {
   elsewhere.stdout_path = (root_ / "pwd.txt").string();
   EXPECT_TRUE(runChild(elsewhere).succeeded());
   EXPECT_EQ(read(root_ / "pwd.txt"), fs::canonical(root_).string() + "\n");
+
+  // Relative paths, as a report in `--out out/default` gives them: the
+  // output file is the caller's out/default/..., not one inside the child's
+  // working directory (that made gnuplot exit 126 and the plots go missing).
+  const fs::path caller = fs::current_path();
+  fs::create_directories(root_ / "out" / "default");
+  fs::current_path(root_);
+  ChildSpec relative_paths;
+  relative_paths.argv = {"pwd"};
+  relative_paths.working_dir = "out/default";
+  relative_paths.stdout_path = "out/default/relative.txt";
+  relative_paths.stderr_path = "=stdout";
+  const ChildExit ran = runChild(relative_paths);
+  fs::current_path(caller);
+  EXPECT_TRUE(ran.succeeded()) << ran.describe();
+  EXPECT_EQ(read(root_ / "out" / "default" / "relative.txt"),
+            fs::canonical(root_ / "out" / "default").string() + "\n");
 }
 
 TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {

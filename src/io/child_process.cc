@@ -68,7 +68,8 @@ pid_t startChild(const ChildSpec& spec) {
       prctl(PR_SET_PDEATHSIG, SIGTERM);
       if (getppid() != parent) _exit(126);  // the parent died before the line above
     }
-    if (!spec.working_dir.empty() && chdir(spec.working_dir.c_str()) != 0) _exit(126);
+    // The output files first: their paths, like working_dir's, are the
+    // caller's, relative to the caller's directory.
     if (!spec.stdout_path.empty()) {
       const int fd = open(spec.stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0) _exit(126);
@@ -79,6 +80,7 @@ pid_t startChild(const ChildSpec& spec) {
       const int fd = open(spec.stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (fd < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(126);
     }
+    if (!spec.working_dir.empty() && chdir(spec.working_dir.c_str()) != 0) _exit(126);
     const int null_in = open("/dev/null", O_RDONLY | O_CLOEXEC);
     if (null_in >= 0) dup2(null_in, STDIN_FILENO);
     execvp(argv[0], argv.data());

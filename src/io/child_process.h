@@ -22,9 +22,11 @@ struct ChildExit {
 // What a child is started with.
 struct ChildSpec {
   std::vector<std::string> argv;  // argv[0] is looked up on PATH unless it holds a '/'
-  std::string working_dir;        // empty: the caller's
-  std::string stdout_path;        // empty: inherited; else truncated and written
-  std::string stderr_path;        // empty: inherited; "=stdout" for the same file as stdout
+  // Relative paths are the caller's (relative to the caller's directory,
+  // not to working_dir).
+  std::string working_dir;  // empty: the caller's
+  std::string stdout_path;  // empty: inherited; else truncated and written
+  std::string stderr_path;  // empty: inherited; "=stdout" for the same file as stdout
   // A process group of its own, so that a terminal's Ctrl-C reaches only
   // the parent, which passes it on once. The child is also sent SIGTERM if
   // the parent dies, so that no run is left behind as an orphan.
