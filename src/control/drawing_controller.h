@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,13 @@ struct ControlInput {
 
 // What a controller gives back each tick, with what it computed on the way
 // (for the logs and plots of a drawing).
+// value moved towards wanted by at most full * period / ramp_time (the
+// whole of full in ramp_time; at once when ramp_time is 0).
+inline double rampTowards(double value, double wanted, double full, double ramp_time, double period) {
+  const double step = ramp_time > 0 ? full * period / ramp_time : full;
+  return std::clamp(wanted, value - step, value + step);
+}
+
 // The target moved depth (m) into the paper, along the believed sheet's
 // normal (rMo's z), its feed-forward velocity with the depth's rate (m/s):
 // a controller's own offset from the planned reference (eq. 24's

@@ -41,20 +41,19 @@ ControlStatus JointTorqueController::computeLaw(const ControlInput& input, const
   const JointVector& dq = velocity_;
 
   JointVector torque = stiffness_.cwiseProduct(q_desired - q) - c.velocity_period * damping_.cwiseProduct(dq);
+  const Eigen::Vector3d normal = input.rMo.linear().col(2);  // into the paper
   double wanted_push = c.pen_push_force;
   if (!input.target.drawing) {
     // Target height above the (estimated) paper, m.
-    const double height = -(input.rMo.inverse() * input.target.position).z();
+    const double height = -normal.dot(input.target.position - input.rMo.translation());
     wanted_push = c.push_ramp_height > 0 && height < c.push_ramp_height
                       ? c.pen_push_force * std::max(0.0, 1.0 - height / c.push_ramp_height)
                       : 0.0;
   }
-  const double push_step =
-      c.push_ramp_time > 0 ? c.pen_push_force * input.period / c.push_ramp_time : c.pen_push_force;
-  push_ = std::clamp(wanted_push, push_ - push_step, push_ + push_step);
+  push_ = rampTowards(push_, wanted_push, c.pen_push_force, c.push_ramp_time, input.period);
   if (push_ > 0) {
     Eigen::Matrix<double, 6, 1> push = Eigen::Matrix<double, 6, 1>::Zero();
-    push.head<3>() = push_ * input.rMo.linear().col(2);
+    push.head<3>() = push_ * normal;
     torque += terms.jacobian.transpose() * push;
   }
   if (!c.robot_compensates_gravity) torque += terms.gravity;

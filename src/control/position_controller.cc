@@ -22,10 +22,8 @@ ControlStatus PositionController::computeLaw(const ControlInput& input, const Ar
   const PositionControllerConfig& c = config().position;
   // The press depth, ramped in and out; its rate is the target's too.
   const double wanted = input.target.drawing ? c.press_depth : 0.0;
-  const double step =
-      c.press_ramp_time > 0 ? c.press_depth * input.period / c.press_ramp_time : c.press_depth;
   const double previous = depth_;
-  depth_ = std::clamp(wanted, depth_ - step, depth_ + step);
+  depth_ = rampTowards(depth_, wanted, c.press_depth, c.press_ramp_time, input.period);
   const PenTarget target =
       shiftedIntoThePaper(input.target, input.rMo, depth_, (depth_ - previous) / input.period);
   if (!ik_.step(target, input.period)) return ControlStatus::kNonFiniteValue;

@@ -286,11 +286,11 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     for (size_t i = 0; i < trajectory.samples.size();) {
       const PenSample& sample = trajectory.samples[i];
       readChecked(input.state);
+      input.target = toRobotFrame(sample, rMo);
       bool hold_sample = false;  // a settle sample, held until the pen has caught up
       if (sample.settle && config_.settle_distance > 0) {
         if (settling_since < 0) settling_since = input.state.time;
-        const double distance =
-            (input.state.endpoint.pose.translation() - toRobotFrame(sample, rMo).position).norm();
+        const double distance = (input.state.endpoint.pose.translation() - input.target.position).norm();
         const bool caught_up = distance <= config_.settle_distance &&
                                input.state.endpoint.twist.head<3>().norm() <= config_.settle_speed;
         if (!caught_up) {
@@ -305,7 +305,6 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
         if (!settled && timed_out) ++result.settle_timeouts;
       }
       if (!hold_sample) settling_since = caught_up_since = -1.0;
-      input.target = toRobotFrame(sample, rMo);
       controller.update(input, output);
       if (output.status != ControlStatus::kOk) {
         result.completed = false;
