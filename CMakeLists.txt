@@ -54,6 +54,8 @@ endif()
 include_directories(SYSTEM ${SVGPP_INCLUDE_DIR} ${RAPIDXML_NS_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_blob visp_vision)
+# A sweep's results, one table a user queries with plain SQL (libsqlite3-dev).
+find_package(SQLite3 REQUIRED)
 
 add_subdirectory(src)
 if(BAXTER_WITH_MUJOCO)

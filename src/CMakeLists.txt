@@ -1,6 +1,6 @@
 # The core library, one subfolder per part (model, backend, vision,
-# planning, control, session, evaluation, game, scenario, report, io;
-# README's architecture table). It links none of MuJoCo, OSMesa or ROS;
+# planning, control, session, evaluation, game, scenario, report, sweep,
+# io; README's architecture table). It links none of MuJoCo, OSMesa or ROS;
 # tests/src_isolation checks the includes. Every .cc file below here
 # belongs to it; includes name the subfolder ("control/ik.h").
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
@@ -11,4 +11,4 @@ add_library(baxter_core ${core_sources})
 target_include_directories(baxter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 target_compile_definitions(baxter_core PRIVATE BAXTER_MODELS_DIR="${BAXTER_MODELS_DIR}")
 target_link_libraries(baxter_core PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES}
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json SQLite::SQLite3)

@@ -4,11 +4,12 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
   message(FATAL_ERROR "CLI11 (Debian package libcli11-dev) is needed for the command-line programs")
 endif()
 
-# The commands (run, report, compare, play) and the one file that knows
+# The commands (run, report, compare, sweep, play) and the one file that knows
 # which backends were built (backends.cc), shared by baxter-draw and the
 # bench. baxter-draw is built in every configuration: with neither backend
 # it still plans strokes and says which backend a command would need.
-add_library(baxter_commands STATIC backends.cc draw_run.cc compare_pool.cc compare_output.cc draw_play.cc)
+add_library(baxter_commands STATIC backends.cc draw_run.cc draw_sweep.cc compare_pool.cc compare_output.cc
+                                   draw_play.cc)
 target_include_directories(baxter_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(baxter_commands PUBLIC baxter_core)
 if(BAXTER_WITH_MUJOCO)

@@ -2,7 +2,8 @@
 // left hand camera's picture of the sheet and an overview of the robot at
 // the table); `strokes` plans a drawing: strokes from an image, an SVG or a
 // built-in shape, ordered and timed, with pictures to check them by; `run`
-// and `compare` draw scenarios; `play` plays tic-tac-toe against the robot.
+// and `compare` draw scenarios, `sweep` many seeded, perturbed variants of
+// them (locally or as a Slurm job array); `play` plays tic-tac-toe against the robot.
 #include <CLI/CLI.hpp>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "backends.h"
 #include "draw_play.h"
 #include "draw_run.h"
+#include "draw_sweep.h"
 #include "io/interrupt.h"
 #include "io/result_folder.h"
 #include "session/drawing_run.h"
@@ -109,8 +111,10 @@ int runStrokes(const StrokesOptions& options) {
   const baxter::StrokePlan plan = baxter::planStrokes(options.input, config);
   baxter::ResultFolder folder(options.out_dir);
   baxter::writeTextFileAtomically(folder.path() + "/strokes.json", baxter::strokesJson(plan.strokes));
-  baxter::writeTextFileAtomically(folder.path() + "/strokes.svg", baxter::strokesSvg(plan.strokes, config.sheet));
-  baxter::writeImageAtomically(folder.path() + "/preview.png", baxter::renderPreview(plan.trajectory, config.sheet));
+  baxter::writeTextFileAtomically(folder.path() + "/strokes.svg",
+                                  baxter::strokesSvg(plan.strokes, config.sheet));
+  baxter::writeImageAtomically(folder.path() + "/preview.png",
+                               baxter::renderPreview(plan.trajectory, config.sheet));
   folder.finish();
   const std::string json_path = folder.target() + "/strokes.json";
   const std::string svg_path = folder.target() + "/strokes.svg";
@@ -279,6 +283,67 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   compare->add_option("--out", compare_out, "output folder")->required();
 
+  baxter::SweepOptions sw;
+  sw.jobs = compare_jobs;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Run a sweep: the runs a sweep file describes (base scenarios, grid axes over any field, random\n"
+      "axes drawn within bounds, draws per group, a master seed), as local processes, as one Slurm job\n"
+      "array, or printed for another scheduler. Each run's folder (OUT/runs/NNNNNN) holds the scenario\n"
+      "that reproduces it with `run`, and its result file; results.sqlite (one row per run) and\n"
+      "sweep.html (distributions per group, the worst runs, which random axis matters) are written at\n"
+      "the end. Run again, it skips the runs already done. Exit status as compare's.");
+  sweep->add_option("SWEEP", sw.sweep_file, "sweep file (YAML)")->required();
+  sweep->add_option("--out", sw.out_dir, "the sweep's folder")->required();
+  sweep->add_option("--jobs", sw.jobs, "local runs at once")->check(CLI::Range(1, 64))->capture_default_str();
+  sweep->add_flag("--slurm", sw.slurm, "submit one Slurm job array (sbatch --array) instead of local runs");
+  sweep->add_flag("--print-only", sw.print_only,
+                  "print the task list (one command a line) for another scheduler; then sweep-collect");
+  sweep->add_flag("--no-wait", sw.no_wait,
+                  "slurm: return once submitted (sweep-status, sweep-collect follow)");
+  sweep->add_flag("--retry-failed", sw.retry_failed, "run again the runs that failed or missed their bounds");
+  sweep
+      ->add_option("--max-parallel", sw.max_parallel,
+                   "slurm: at most this many tasks at once (--array=...%N)")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--partition", sw.partition, "slurm: sbatch --partition");
+  sweep->add_option("--time", sw.time, "slurm: sbatch --time, each task's limit");
+  sweep->add_option("--mem", sw.memory, "slurm: sbatch --mem, each task's memory");
+  sweep->add_option("--sbatch-arg", sw.sbatch_args, "slurm: another argument for sbatch (repeatable)");
+  sweep
+      ->add_option("--keep", sw.keep,
+                   "run folders kept whole: the failed runs and this many best and worst of "
+                   "each group")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  sweep->add_option("--budget-mb", sw.budget_mb, "the other run folders trimmed to this size in all")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  std::string task_dir;
+  int task_index = 0;
+  CLI::App* sweep_task = app.add_subcommand(
+      "sweep-task",
+      "Draw one run of a sweep by its index (what each local or Slurm task runs) and write its "
+      "result file");
+  sweep_task->add_option("DIR", task_dir, "the sweep's folder")->required();
+  sweep_task->add_option("INDEX", task_index, "the run's index")->required()->check(CLI::Range(0, 1 << 30));
+  std::string status_dir;
+  CLI::App* sweep_status =
+      app.add_subcommand("sweep-status", "A sweep's runs by status, and its queued Slurm tasks");
+  sweep_status->add_option("DIR", status_dir, "the sweep's folder")->required();
+  std::string collect_dir;
+  int collect_keep = 3;
+  double collect_budget = 2000.0;
+  CLI::App* sweep_collect =
+      app.add_subcommand("sweep-collect", "Gather a sweep's result files into results.sqlite and sweep.html");
+  sweep_collect->add_option("DIR", collect_dir, "the sweep's folder")->required();
+  sweep_collect->add_option("--keep", collect_keep, "as sweep's --keep")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  sweep_collect->add_option("--budget-mb", collect_budget, "as sweep's --budget-mb")
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+
   baxter::PlayOptions po;
   CLI::App* play = app.add_subcommand(
       "play",
@@ -359,6 +424,13 @@ int main(int argc, char** argv) {
       const std::string self = std::filesystem::canonical("/proc/self/exe").string();
       return baxter::compareScenarios(compare_scenarios, compare_runs, compare_jobs, compare_out, self);
     }
+    if (sweep->parsed()) {
+      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+      return baxter::runSweep(sw, self);
+    }
+    if (sweep_task->parsed()) return baxter::runSweepTask(task_dir, task_index);
+    if (sweep_status->parsed()) return baxter::sweepStatus(status_dir);
+    if (sweep_collect->parsed()) return baxter::sweepCollect(collect_dir, collect_keep, collect_budget);
     if (strokes->parsed()) return runStrokes(so);
     if (play->parsed()) {
       po.opponent_given = opponent_option->count() > 0;

@@ -33,7 +33,8 @@ std::string jobStatus(const CompareJob& job) {
   }
 }
 
-void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string& program) {
+void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string& program, const char* what,
+                    const std::function<std::string(const CompareJob&)>& describe) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   size_t next = 0, finished = 0;
@@ -48,9 +49,10 @@ void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string&
       job.done = true;
       running.erase(running.begin() + static_cast<long>(i));
       ++finished;
-      std::fprintf(stderr, "  compare: %zu of %zu runs done (%s run %d: %s), %.0f s\n", finished,
-                   queue.size(), job.name.c_str(), job.run + 1, jobStatus(job).c_str(),
-                   std::chrono::duration<double>(Clock::now() - start).count());
+      const std::string about =
+          describe ? describe(job) : job.name + " run " + std::to_string(job.run + 1) + ": " + jobStatus(job);
+      std::fprintf(stderr, "  %s: %zu of %zu runs done (%s), %.0f s\n", what, finished, queue.size(),
+                   about.c_str(), std::chrono::duration<double>(Clock::now() - start).count());
       return;
     }
   };
@@ -59,10 +61,15 @@ void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string&
     while (!interruptRequested() && next < queue.size() && static_cast<int>(running.size()) < jobs) {
       CompareJob& job = queue[next++];
       ChildSpec spec;
-      spec.argv = {program,  "run", job.scenario, "--out", job.out, "--seed", std::to_string(job.seed),
-                   "--quiet"};
+      if (job.argv.empty()) {
+        spec.argv = {program,  "run", job.scenario, "--out", job.out, "--seed", std::to_string(job.seed),
+                     "--quiet"};
+        spec.stderr_path = job.out + ".log";
+      } else {
+        spec.argv = job.argv;
+        spec.stderr_path = job.log;
+      }
       spec.stdout_path = "/dev/null";
-      spec.stderr_path = job.out + ".log";
       spec.own_process_group = true;  // a stop reaches each run once, from here
       spec.handles_interrupts = true;
       job.pid = startChild(spec);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <sys/types.h>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct CompareJob {
   int run = 0;           // 0 for the first
   int seed = 0;
   std::string out;  // its result folder; the log beside it, out + ".log"
+  // The command, when not `run` of the scenario (a sweep's task), and its
+  // log; the log is then stderr_path, stdout discarded.
+  std::vector<std::string> argv;
+  std::string log;
   pid_t pid = -1;
   ChildExit exit;
   bool done = false;
@@ -30,9 +35,13 @@ struct CompareJob {
 std::string jobStatus(const CompareJob& job);
 
 // Runs every job as `program run SCENARIO --out OUT --seed SEED --quiet`
-// (an argument vector, no shell), at most `jobs` at once, with a line of
-// progress on standard error as each ends. A stop request starts no more
-// runs and is passed to each running one once; returns when none runs.
-void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string& program);
+// (an argument vector, no shell), or as its argv when given, at most `jobs`
+// at once, with a line of progress on standard error as each ends ("what:
+// 3 of 8 runs done (describe(job)), 12 s"; by default the scenario's name,
+// the run's number and jobStatus). A stop request starts no more runs and
+// is passed to each running one once; returns when none runs.
+void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string& program,
+                    const char* what = "compare",
+                    const std::function<std::string(const CompareJob&)>& describe = {});
 
 }  // namespace baxter

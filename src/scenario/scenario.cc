@@ -35,7 +35,11 @@ void bindBounds(YamlSection s, std::vector<MetricBound>& bounds) {
 
 Scenario loadScenarioText(const std::string& text, const std::string& name_for_errors,
                           const std::string& base_dir) {
-  const YAML::Node document = loadYamlText(text, name_for_errors);
+  return scenarioFromYaml(loadYamlText(text, name_for_errors), name_for_errors, base_dir);
+}
+
+Scenario scenarioFromYaml(const YAML::Node& document, const std::string& name_for_errors,
+                          const std::string& base_dir) {
   Scenario scenario;
   scenario.file = name_for_errors;
   scenario.name = std::filesystem::path(name_for_errors).stem().string();

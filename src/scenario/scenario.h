@@ -184,6 +184,10 @@ Scenario loadScenario(const std::string& path);
 Scenario loadScenarioText(const std::string& text, const std::string& name_for_errors,
                           const std::string& base_dir);
 
+// The same from a document already parsed (a sweep's runs, made in memory).
+Scenario scenarioFromYaml(const YAML::Node& document, const std::string& name_for_errors,
+                          const std::string& base_dir);
+
 // The effective scenario as YAML text, every default filled in.
 std::string effectiveScenarioText(const Scenario& scenario);
 
