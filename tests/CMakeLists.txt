@@ -62,9 +62,9 @@ foreach(source IN LISTS test_sources)
   if(content MATCHES "baxter-twin-ros")
     set(needs_twin TRUE)
   endif()
-  # The command tests run the built baxter-draw in the twin.
+  # The command tests (and the sweep's) run the built baxter-draw in the twin.
   set(needs_program FALSE)
-  if(name STREQUAL "commands_test")
+  if(name STREQUAL "commands_test" OR name STREQUAL "sweep_command_test")
     set(needs_program TRUE)
     set(needs_twin TRUE)
   endif()
