@@ -246,8 +246,11 @@ TEST_F(CommandsTest, CompareKeepsNamesInsideItsFolderAndOutOfItsHtml) {
   for (const auto& entry : fs::recursive_directory_iterator(root_.parent_path().parent_path())) {
     EXPECT_EQ(entry.path().string().find("escaped <b>"), std::string::npos) << entry.path();
   }
-  EXPECT_TRUE(
-      fs::exists(out / "runs" / safePathComponent("../../escaped <b>bold</b>") / "run1" / "drawn.png"));
+  // Runs are kept by their index, never by their name.
+  EXPECT_TRUE(fs::exists(out / "runs" / "000000" / "out" / "drawn.png"));
+  EXPECT_TRUE(fs::exists(out / "results.sqlite"));
+  const std::string sweep_html = readTextFile((out / "sweep.html").string(), "html");
+  EXPECT_EQ(sweep_html.find("<b>bold"), std::string::npos);
   const std::string html = readTextFile((out / "compare.html").string(), "html");
   EXPECT_EQ(html.find("<b>bold"), std::string::npos);
   EXPECT_NE(html.find("&lt;b&gt;bold"), std::string::npos);

@@ -142,12 +142,12 @@ std::string compareMarkdown(const CompareSummary& summary) {
   for (size_t i : summary.failed) {
     const CompareJob& job = summary.jobs_run[i];
     md << "- failed: " << mdField(job.name) << " run " << job.run + 1 << " (seed " << job.seed
-       << "): " << jobStatus(job) << "; its log: runs/" << job.folder << "/run" << job.run + 1 << ".log\n";
+       << "): " << jobStatus(job) << "; its log: " << job.relative << "/task.log\n";
   }
   for (size_t i : summary.missed) {
     const CompareJob& job = summary.jobs_run[i];
     md << "- bounds missed: " << mdField(job.name) << " run " << job.run + 1 << " (seed " << job.seed
-       << "): runs/" << job.folder << "/run" << job.run + 1 << "/metrics.json\n";
+       << "): " << job.relative << "/out/metrics.json\n";
   }
   return md.str();
 }
@@ -185,7 +185,7 @@ std::string compareHtml(const CompareSummary& summary) {
          << htmlEscape(statsOf(summary, name).score.text(3)) << "</th>";
     for (const CompareJob& job : summary.jobs_run) {
       if (job.name != name) continue;
-      const std::string run = "runs/" + job.folder + "/run" + std::to_string(job.run + 1);
+      const std::string run = job.relative + "/out";
       const std::string status = jobStatus(job);
       html << "<td><a href='" << htmlEscape(run) << "/report.html'><img src='" << htmlEscape(run)
            << "/drawn.png' alt='no picture'></a><br>run " << job.run + 1 << ": "

@@ -33,7 +33,7 @@ std::string jobStatus(const CompareJob& job) {
   }
 }
 
-void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string& program, const char* what,
+void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const char* what,
                     const std::function<std::string(const CompareJob&)>& describe) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -61,14 +61,8 @@ void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const std::string&
     while (!interruptRequested() && next < queue.size() && static_cast<int>(running.size()) < jobs) {
       CompareJob& job = queue[next++];
       ChildSpec spec;
-      if (job.argv.empty()) {
-        spec.argv = {program,  "run", job.scenario, "--out", job.out, "--seed", std::to_string(job.seed),
-                     "--quiet"};
-        spec.stderr_path = job.out + ".log";
-      } else {
-        spec.argv = job.argv;
-        spec.stderr_path = job.log;
-      }
+      spec.argv = job.argv;
+      spec.stderr_path = job.log;
       spec.stdout_path = "/dev/null";
       spec.own_process_group = true;  // a stop reaches each run once, from here
       spec.handles_interrupts = true;

@@ -15,12 +15,15 @@
 #include "backends.h"
 #include "compare_output.h"
 #include "compare_pool.h"
+#include "draw_sweep.h"
 #include "io/interrupt.h"
 #include "io/result_folder.h"
 #include "io/text_file.h"
 #include "model/model_files.h"
 #include "report/drawing_report.h"
 #include "session/drawing_run.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_results.h"
 
 namespace baxter {
 
@@ -289,63 +292,62 @@ int compareScenarios(const std::vector<std::string>& scenarios, int runs, int jo
   CompareSummary summary;
   summary.runs = runs;
   summary.jobs = jobs;
-  std::vector<CompareJob>& queue = summary.jobs_run;
-  std::map<std::string, std::string> folder_of;
+  // compare is a sweep of the scenarios with no axes, run r of each at its
+  // scenario's seed + r.
+  YAML::Emitter sweep;
+  sweep << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "compare" << YAML::Key << "scenarios"
+        << YAML::Value << YAML::BeginSeq;
   for (const std::string& path : scenarios) {
     const Scenario s = loadScenario(path);  // every file checked before any run
     if (summary.controller_of.count(s.name))
       throw std::runtime_error(path + ": a second scenario named " + s.name);
-    const std::string folder = safePathComponent(s.name);
-    for (const auto& [other, other_folder] : folder_of) {
-      if (other_folder == folder)
-        throw std::runtime_error(path + ": its name '" + s.name + "' and '" + other +
-                                 "' would share the folder runs/" + folder);
-    }
     summary.controller_of[s.name] = controllerTypeName(s.controller.type);
-    folder_of[s.name] = folder;
     summary.names.push_back(s.name);
-    for (int r = 0; r < runs; ++r) {
-      CompareJob job;
-      job.scenario = path;
-      job.name = s.name;
-      job.folder = folder;
-      job.run = r;
-      job.seed = static_cast<int>(s.twin.seed) + r;
-      queue.push_back(job);
-    }
+    sweep << fs::absolute(path).string();
   }
+  sweep << YAML::EndSeq << YAML::Key << "draws" << YAML::Value << runs << YAML::Key << "seeds" << YAML::Value
+        << "scenario" << YAML::EndMap;
+  const SweepPlan plan = loadSweepText(sweep.c_str(), "compare", fs::current_path().string());
   ResultFolder result(out_dir);  // refuses what is not ours before any run
   const fs::path root(result.path());
-  for (CompareJob& job : queue) {
-    fs::create_directories(root / "runs" / job.folder);
-    job.out = (root / "runs" / job.folder / ("run" + std::to_string(job.run + 1))).string();
-  }
+  writeSweepPlanFiles(plan, root.string());
+  std::vector<int> all;
+  for (const SweepRun& run : plan.runs) all.push_back(run.index);
   const auto start = Clock::now();
-  runCompareJobs(queue, jobs, program);
+  std::vector<CompareJob>& queue = summary.jobs_run;
+  queue = runSweepTasksLocally(plan, root.string(), all, jobs, program, "compare");
+  const SweepCollection collection = collectSweep(root.string());
 
   // Aggregate the runs that finished their drawing (passed or bounds missed).
   for (size_t i = 0; i < queue.size(); ++i) {
-    const CompareJob& job = queue[i];
-    if (!job.drew()) {
+    CompareJob& job = queue[i];
+    const SweepRunResult& r = collection.results[static_cast<size_t>(job.index)];
+    // The task exits 0 once it has written its result; the run's own
+    // status is in the result.
+    if (job.done && job.exit.started && job.exit.signal == 0 && job.exit.exit_code == 0) {
+      if (r.status == sweep_status::kFailedBounds)
+        job.exit.exit_code = exit_status::kDrawingFailed;
+      else if (r.status == sweep_status::kError || r.status == sweep_status::kNotRun)
+        job.exit.exit_code = exit_status::kError;
+      else if (r.status == sweep_status::kInterrupted)
+        job.exit.exit_code = interruptExitStatus(interruptSignal() ? interruptSignal() : SIGINT);
+    }
+    if (!job.drew() || !r.metrics.is_object()) {
       summary.failed.push_back(i);
       continue;
     }
     if (job.exit.exit_code == exit_status::kDrawingFailed) summary.missed.push_back(i);
-    std::ifstream in(fs::path(job.out) / "metrics.json");
-    nlohmann::json m;
-    try {
-      in >> m;
-    } catch (const std::exception&) {
-      summary.failed.push_back(i);
-      continue;
-    }
-    summary.stats[job.name].addRun(m);
+    summary.stats[job.name].addRun(r.metrics);
   }
   summary.seconds = secondsSince(start);
   const std::string md = compareMarkdown(summary);
   writeTextFileAtomically((root / "compare.md").string(), md);
   writeTextFileAtomically((root / "compare.csv").string(), compareCsv(summary));
   writeTextFileAtomically((root / "compare.html").string(), compareHtml(summary));
+  // The sweep's own outputs too: one row per run, and the distributions.
+  writeSweepDatabase(collection, (root / "results.sqlite").string());
+  const std::string plots_note = writeSweepReport(collection, root.string());
+  if (!plots_note.empty()) std::cerr << "baxter-draw: " << plots_note << "\n";
   const int signal_number = interruptSignal();
   result.finish(signal_number ? ResultState::kInterrupted : ResultState::kComplete);
   std::cout << md;

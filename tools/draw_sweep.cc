@@ -72,21 +72,6 @@ fs::path prepareSweepFolder(const std::string& out_dir) {
   return dir;
 }
 
-// Writes the plan and every run's scenario (unchanged files left alone).
-void writePlan(const SweepPlan& plan, const fs::path& dir) {
-  writeTextFileAtomically((dir / "sweep.json").string(), sweepPlanJson(plan));
-  for (const SweepRun& run : plan.runs) {
-    const fs::path folder = sweepRunFolder(dir.string(), run.index);
-    const fs::path scenario = folder / "scenario.yaml";
-    std::error_code error;
-    fs::create_directories(folder, error);
-    if (error) throw std::runtime_error(folder.string() + ": cannot make it (" + error.message() + ")");
-    std::ifstream in(scenario);
-    const std::string existing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (existing != run.scenario_yaml) writeTextFileAtomically(scenario.string(), run.scenario_yaml);
-  }
-}
-
 std::vector<std::string> taskArgv(const std::string& program, const fs::path& dir, int index) {
   return {program, "sweep-task", dir.string(), std::to_string(index)};
 }
@@ -280,13 +265,71 @@ SweepCollection collectAndReport(const fs::path& dir, int keep, double budget_mb
 
 }  // namespace
 
+void writeSweepPlanFiles(const SweepPlan& plan, const std::string& sweep_dir) {
+  const fs::path dir(sweep_dir);
+  writeTextFileAtomically((dir / "sweep.json").string(), sweepPlanJson(plan));
+  for (const SweepRun& run : plan.runs) {
+    const fs::path folder = sweepRunFolder(dir.string(), run.index);
+    const fs::path scenario = folder / "scenario.yaml";
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (error) throw std::runtime_error(folder.string() + ": cannot make it (" + error.message() + ")");
+    std::ifstream in(scenario);
+    const std::string existing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (existing != run.scenario_yaml) writeTextFileAtomically(scenario.string(), run.scenario_yaml);
+  }
+}
+
+std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::string& sweep_dir,
+                                             const std::vector<int>& wanted, int jobs,
+                                             const std::string& program, const char* what) {
+  const fs::path dir(sweep_dir);
+  std::vector<CompareJob> queue;
+  for (int index : wanted) {
+    const SweepRun& run = plan.runs[static_cast<size_t>(index)];
+    CompareJob job;
+    job.name = run.base;
+    job.index = index;
+    job.run = run.draw;
+    job.seed = static_cast<int>(run.seed);
+    job.relative = fs::relative(sweepRunFolder(dir.string(), index), dir).string();
+    job.argv = taskArgv(program, dir, index);
+    job.log = sweepRunFolder(dir.string(), index) + "/task.log";
+    job.out = sweepRunFolder(dir.string(), index) + "/out";
+    queue.push_back(job);
+  }
+  runCompareJobs(queue, jobs, what, [&](const CompareJob& job) {
+    const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), job.index) + "/result.json");
+    const std::string about = "run " + std::to_string(job.index) + ", " + job.name;
+    if (r.index == job.index && r.status != sweep_status::kNotRun) return about + ": " + r.status;
+    return about + ": " + jobStatus(job) + ", no result (see " + job.log + ")";
+  });
+  // A task that died without its file (a crash) is recorded here, so that
+  // the database says why.
+  for (const CompareJob& job : queue) {
+    const std::string path = sweepRunFolder(dir.string(), job.index) + "/result.json";
+    const SweepRunResult r = readSweepRunResult(path);
+    if (!job.done || interruptRequested() || (r.index == job.index && r.status != sweep_status::kNotRun))
+      continue;
+    if (job.exit.signal == 0 && job.exit.started && job.exit.exit_code >= 128) continue;  // interrupted
+    SweepRunResult crashed;
+    crashed.index = job.index;
+    crashed.hash = plan.runs[static_cast<size_t>(job.index)].hash;
+    crashed.status = sweep_status::kError;
+    crashed.message = "the run's task ended without a result (" + jobStatus(job) + "; see " + job.log + ")";
+    crashed.host = hostName();
+    writeTextFileAtomically(path, sweepRunResultJson(crashed).dump(1) + "\n");
+  }
+  return queue;
+}
+
 int runSweep(const SweepOptions& o, const std::string& program) {
   if (o.slurm && o.print_only) throw std::runtime_error("--slurm and --print-only: give one of them");
   const SweepPlan plan = loadSweep(o.sweep_file);  // every run checked before any work
   if (o.print_only && o.out_dir.empty())
     throw std::runtime_error("--print-only needs --out (the tasks' folder)");
   const fs::path dir = prepareSweepFolder(o.out_dir);
-  writePlan(plan, dir);
+  writeSweepPlanFiles(plan, dir.string());
   std::vector<int> wanted;
   int skipped = 0;
   for (const SweepRun& run : plan.runs) {
@@ -322,36 +365,7 @@ int runSweep(const SweepOptions& o, const std::string& program) {
     }
     waitForSlurm(dir, plan, wanted, jobs);
   } else if (!wanted.empty()) {
-    std::vector<CompareJob> queue;
-    for (int index : wanted) {
-      CompareJob job;
-      job.name = "run " + std::to_string(index);
-      job.run = index;
-      job.argv = taskArgv(program, dir, index);
-      job.log = sweepRunFolder(dir.string(), index) + "/task.log";
-      queue.push_back(job);
-    }
-    runCompareJobs(queue, o.jobs, program, "sweep", [&](const CompareJob& job) {
-      const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), job.run) + "/result.json");
-      if (r.index == job.run && r.status != sweep_status::kNotRun) return job.name + ": " + r.status;
-      return job.name + ": " + jobStatus(job) + ", no result (see " + job.log + ")";
-    });
-    // A task that died without its file (a crash) is recorded here, so that
-    // the database says why.
-    for (const CompareJob& job : queue) {
-      const std::string path = sweepRunFolder(dir.string(), job.run) + "/result.json";
-      const SweepRunResult r = readSweepRunResult(path);
-      if (!job.done || interruptRequested() || (r.index == job.run && r.status != sweep_status::kNotRun))
-        continue;
-      if (job.exit.signal == 0 && job.exit.started && job.exit.exit_code >= 128) continue;  // interrupted
-      SweepRunResult crashed;
-      crashed.index = job.run;
-      crashed.hash = plan.runs[static_cast<size_t>(job.run)].hash;
-      crashed.status = sweep_status::kError;
-      crashed.message = "the run's task ended without a result (" + jobStatus(job) + "; see " + job.log + ")";
-      crashed.host = hostName();
-      writeTextFileAtomically(path, sweepRunResultJson(crashed).dump(1) + "\n");
-    }
+    runSweepTasksLocally(plan, dir.string(), wanted, o.jobs, program, "sweep");
   }
   const SweepCollection c = collectAndReport(dir, o.keep, o.budget_mb);
   if (interruptRequested()) return interruptExitStatus(interruptSignal());

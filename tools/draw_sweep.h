@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "compare_pool.h"
+#include "sweep/sweep_plan.h"
+
 namespace baxter {
 
 struct SweepOptions {
@@ -26,6 +29,18 @@ struct SweepOptions {
   int keep = 3;
   double budget_mb = 2000.0;
 };
+
+// Writes sweep.json and every run's scenario file into the sweep's folder
+// (files already holding the same text are left alone).
+void writeSweepPlanFiles(const SweepPlan& plan, const std::string& sweep_dir);
+
+// Runs the runs wanted (indices) as `program sweep-task DIR INDEX`
+// processes, at most jobs at once, with a progress line labelled what as
+// each ends; a task that died without writing its result file gets one
+// saying so. Returns the jobs as they ended.
+std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::string& sweep_dir,
+                                             const std::vector<int>& wanted, int jobs,
+                                             const std::string& program, const char* what);
 
 // The sweep command. Returns the exit status: 0 every run passed, 2 a run
 // missed its bounds, 1 a run failed or did not run, 130/143 interrupted;

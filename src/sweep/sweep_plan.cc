@@ -335,6 +335,12 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
         throw std::runtime_error(where + ": '" + yamlValueText(value) + "' is not a whole number in [1, " +
                                  std::to_string(kMaxSweepRuns) + "]");
       plan.draws = static_cast<int>(draws);
+    } else if (key == "seeds") {
+      if (!value.IsScalar() || (value.Scalar() != "derived" && value.Scalar() != "scenario"))
+        throw std::runtime_error(where + ": '" + yamlValueText(value) +
+                                 "' is not derived (from the master seed) or scenario (the scenario's seed + "
+                                 "the draw)");
+      plan.seeds_from_scenario = value.Scalar() == "scenario";
     } else if (key == "grid") {
       if (!value.IsMap() || value.size() == 0)
         throw std::runtime_error(where + ": give fields, each with its list of values");
@@ -391,6 +397,7 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
   struct Base {
     YAML::Node node, effective;
     std::string name, dir;
+    std::uint64_t seed = 0;
   };
   std::vector<Base> bases;
   std::set<std::string> base_names;
@@ -406,6 +413,7 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
       Scenario s = scenarioFromYaml(b.node, absolute.string(), b.dir);
       b.name = s.name;
       b.effective = s.effective;
+      b.seed = s.twin.seed;
       // Input files by their absolute path: the run's file lives elsewhere.
       if (s.input.kind != StrokeInputKind::kShape)
         b.node["input"]["path"] = fs::absolute(s.input.path).string();
@@ -454,7 +462,11 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
         run.group = group_index;
         run.draw = draw;
         run.base = b.name;
-        run.seed = drawSeed(plan.seed, draw);
+        run.seed =
+            plan.seeds_from_scenario ? b.seed + static_cast<std::uint64_t>(draw) : drawSeed(plan.seed, draw);
+        if (run.seed > (1u << 30))
+          throw std::runtime_error(file + ": " + b.name + ": its seed + " + std::to_string(draw) +
+                                   " is above a scenario's largest seed, 2^30");
         YAML::Node node = YAML::Clone(b.node);
         node["seed"] = run.seed;
         auto set = [&](const std::string& field_text, const ScenarioFieldPath& field, const YAML::Node& value,
@@ -512,6 +524,7 @@ std::string sweepPlanJson(const SweepPlan& plan) {
   j["description"] = plan.description;
   j["file"] = plan.file;
   j["seed"] = plan.seed;
+  j["seeds"] = plan.seeds_from_scenario ? "scenario" : "derived";
   j["draws"] = plan.draws;
   j["scenarios"] = plan.scenarios;
   nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array();

@@ -80,6 +80,9 @@ struct SweepPlan {
   std::string description;
   std::string file;  // the sweep file
   std::uint64_t seed = 0;
+  // Draw k's seed: derived from the master seed (drawSeed), or the base
+  // scenario's own seed + k (`seeds: scenario`, as compare seeds its runs).
+  bool seeds_from_scenario = false;
   int draws = 1;
   std::vector<std::string> scenarios;  // the bases' files, absolute
   std::vector<GridAxis> grid;
