@@ -16,6 +16,7 @@
 #include "model/model_files.h"
 #include "mujoco_twin.h"
 #include "planning/stroke_extraction.h"
+#include "sweep_bench.h"
 #include "twin_scene.h"
 #include "vision/dot_tracker.h"
 #include "vision/pose_solver.h"
@@ -279,6 +280,14 @@ int main(int argc, char** argv) {
   app.add_option("--frames", frames, "frames for the rendering figure")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
+  bool sweep = false;
+  int sweep_runs = 20;
+  app.add_flag("--sweep", sweep,
+               "only the sweep figures: a local sweep of the default smiley against single runs, collecting "
+               "10,000 result files, and with SLURM_CONF set a Slurm task's overhead");
+  app.add_option("--sweep-runs", sweep_runs, "runs of the local sweep")
+      ->check(CLI::Range(2, 10000))
+      ->capture_default_str();
   bool ros_echo = false;
   app.add_flag("--ros-echo", ros_echo, "(internal) the echo node of the ROS round trip")->group("");
   // Every refusal of the command line exits 1; --help 0.
@@ -289,6 +298,18 @@ int main(int argc, char** argv) {
   }
   if (ros_echo) return baxter::runBackendEcho();
   try {
+    if (sweep) {
+      const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
+      const nlohmann::json figures = baxter::measureSweeps(
+          (self.parent_path() / "baxter-draw").string(), baxter::modelsDirectory() + "/../scenarios",
+          sweep_runs, "/tmp/baxter-bench-sweep-" + std::to_string(getpid()));
+      if (json) {
+        std::cout << figures.dump() << "\n";
+      } else {
+        for (const auto& [key, value] : figures.items()) std::cout << key << ": " << value << "\n";
+      }
+      return 0;
+    }
     nlohmann::json figures = measureStrokeExtraction(7);
     baxter::TwinScene scene;
     figures["mujoco_version"] = baxter::mujocoVersion();

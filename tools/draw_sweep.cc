@@ -20,6 +20,7 @@
 #include "io/interrupt.h"
 #include "io/result_folder.h"
 #include "io/text_file.h"
+#include "scenario/scenario.h"
 #include "session/drawing_run.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/sweep_results.h"
@@ -388,7 +389,7 @@ int runSweepTask(const std::string& sweep_dir, int index) {
   result.hash = runs[static_cast<size_t>(index)].at("hash").get<std::string>();
   result.host = hostName();
   try {
-    if (textHash(readTextFile(scenario, "scenario")) != result.hash)
+    if (scenarioHash(loadScenario(scenario)) != result.hash)
       throw std::runtime_error(scenario + ": changed since the sweep was planned (run the sweep again)");
     RunOptions options;
     options.scenario_path = scenario;

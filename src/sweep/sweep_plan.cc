@@ -290,6 +290,12 @@ std::string textHash(const std::string& text) {
   return hex;
 }
 
+std::string scenarioHash(const Scenario& scenario) {
+  YAML::Emitter out;
+  out << scenario.effective;
+  return textHash(out.c_str());
+}
+
 SweepPlan loadSweep(const std::string& path) {
   return loadSweepText(readTextFile(path, "sweep"), path, fs::path(path).parent_path().string());
 }
@@ -494,8 +500,9 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
         }
         // Checked as `run` will read it. A value a scenario refuses is
         // named by the axis that set it.
+        Scenario checked;
         try {
-          scenarioFromYaml(node, b.name + " (run " + std::to_string(run.index) + ")", b.dir);
+          checked = scenarioFromYaml(node, b.name + " (run " + std::to_string(run.index) + ")", b.dir);
         } catch (const std::exception& e) {
           std::string axes;
           for (const auto& [field, value] : run.values)
@@ -509,7 +516,7 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
                              ". `baxter-draw run` on this file reproduces it.");
         out << node;
         run.scenario_yaml = std::string(out.c_str()) + "\n";
-        run.hash = textHash(run.scenario_yaml);
+        run.hash = scenarioHash(checked);
         plan.runs.push_back(std::move(run));
       }
       plan.groups.push_back(std::move(group));

@@ -65,7 +65,7 @@ struct SweepRun {
   // then the random axes'.
   std::vector<std::pair<std::string, YAML::Node>> values;
   std::string scenario_yaml;  // the run's whole scenario file
-  std::string hash;           // of scenario_yaml: 16 hexadecimal digits
+  std::string hash;           // of its effective scenario (scenarioHash)
 };
 
 // A group of runs: one base scenario with one combination of grid values.
@@ -111,6 +111,12 @@ std::uint64_t drawSeed(std::uint64_t master_seed, int draw);
 
 // A stable 64-bit hash (FNV-1a) of a text, as 16 hexadecimal digits.
 std::string textHash(const std::string& text);
+
+// What identifies a run's scenario: the hash of its effective scenario
+// (every field with its value, defaults filled in), so that a run done
+// with other defaults is not taken for done.
+struct Scenario;
+std::string scenarioHash(const Scenario& scenario);
 
 // The plan as JSON (sweep.json in a sweep's folder): what the tasks, the
 // status and the collect steps read.
