@@ -133,8 +133,12 @@ TEST_F(SweepCommandTest, AKilledSweepCompletesOnTheSecondCallWithoutRedoingFinis
   while (!fs::exists(first_result) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(fs::exists(first_result)) << log("first");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the second run under way
-  kill(pid, SIGKILL);                                           // no chance to pass anything on
+  // A second sweep on the same folder meanwhile is refused.
+  const ChildExit meanwhile = run({"sweep", sweep.string(), "--out", out.string()}, "meanwhile");
+  EXPECT_EQ(meanwhile.exit_code, 1) << log("meanwhile");
+  EXPECT_NE(log("meanwhile").find("another sweep is running in this folder"), std::string::npos)
+      << log("meanwhile");
+  kill(pid, SIGKILL);  // no chance to pass anything on
   int status = 0;
   waitpid(pid, &status, 0);
   // Its running task learns of its parent's death and stops.

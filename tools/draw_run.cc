@@ -36,31 +36,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Seconds since this process started, by its start time in /proc/self/stat
-// (clock ticks of the boot-time clock), so that the wall time includes
-// loading the program and its libraries; secondsSince(fallback) when that
-// cannot be read.
-double secondsSinceProcessStart(Clock::time_point fallback) {
-  const double since_fallback = secondsSince(fallback);
-  std::ifstream in("/proc/self/stat");
-  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t name_end = stat.rfind(')');
-  timespec now{};
-  const long ticks_per_second = sysconf(_SC_CLK_TCK);
-  if (name_end == std::string::npos || ticks_per_second <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
-    return since_fallback;
-  std::istringstream fields(stat.substr(name_end + 1));
-  std::string field;
-  for (int i = 3; i < 22 && fields >> field;) ++i;  // fields 3 to 21: state ... itrealvalue
-  unsigned long long start_ticks = 0;
-  if (!(fields >> start_ticks)) return since_fallback;
-  const double seconds = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 -
-                         static_cast<double>(start_ticks) / static_cast<double>(ticks_per_second);
-  // A clock that disagrees with the program's own (another time namespace)
-  // is not trusted.
-  return seconds >= since_fallback && seconds < since_fallback + 600 ? seconds : since_fallback;
-}
-
 // One line of progress on a terminal, redrawn in place; elsewhere a line
 // every tenth of the way.
 class ProgressLine {
@@ -124,6 +99,31 @@ void stampWallTime(nlohmann::json& metrics, double wall_time_s) {
 }
 
 }  // namespace
+
+// Seconds since this process started, by its start time in /proc/self/stat
+// (clock ticks of the boot-time clock), so that the wall time includes
+// loading the program and its libraries; secondsSince(fallback) when that
+// cannot be read.
+double secondsSinceProcessStart(Clock::time_point fallback) {
+  const double since_fallback = secondsSince(fallback);
+  std::ifstream in("/proc/self/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t name_end = stat.rfind(')');
+  timespec now{};
+  const long ticks_per_second = sysconf(_SC_CLK_TCK);
+  if (name_end == std::string::npos || ticks_per_second <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
+    return since_fallback;
+  std::istringstream fields(stat.substr(name_end + 1));
+  std::string field;
+  for (int i = 3; i < 22 && fields >> field;) ++i;  // fields 3 to 21: state ... itrealvalue
+  unsigned long long start_ticks = 0;
+  if (!(fields >> start_ticks)) return since_fallback;
+  const double seconds = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9 -
+                         static_cast<double>(start_ticks) / static_cast<double>(ticks_per_second);
+  // A clock that disagrees with the program's own (another time namespace)
+  // is not trusted.
+  return seconds >= since_fallback && seconds < since_fallback + 600 ? seconds : since_fallback;
+}
 
 int RunOutcome::exitStatus() const {
   if (interruptRequested()) return interruptExitStatus(interruptSignal());

@@ -4,6 +4,7 @@
 // folder (io/result_folder.h).
 #pragma once
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -39,6 +40,11 @@ RunOutcome runScenario(const RunOptions& options);
 // The report command: the pictures, plots, metrics and report of a drawing
 // recorded on the robot (run.bag of a ROS run), into out_dir.
 RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir);
+
+// Seconds since this process started, by its start time in /proc/self/stat,
+// so that a wall time includes loading the program and its libraries;
+// seconds since fallback when that cannot be read.
+double secondsSinceProcessStart(std::chrono::steady_clock::time_point fallback);
 
 // The one line a run's or a report's command prints about it.
 std::string outcomeLine(const RunOutcome& outcome);

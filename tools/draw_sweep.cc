@@ -1,10 +1,14 @@
 #include "draw_sweep.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -72,6 +76,28 @@ fs::path prepareSweepFolder(const std::string& out_dir) {
   if (!marker) throw std::runtime_error((dir / kResultMarker).string() + ": cannot write it");
   return dir;
 }
+
+// Held while a sweep writes its folder: a second sweep on the same folder
+// is refused (its plan would change under the first one's runs). The lock
+// dies with its process.
+class SweepLock {
+ public:
+  explicit SweepLock(const fs::path& dir) {
+    const std::string path = (dir / ".sweep.lock").string();
+    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot open it (" + std::strerror(errno) + ")");
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      close(fd_);
+      throw std::runtime_error(dir.string() + ": another sweep is running in this folder");
+    }
+  }
+  ~SweepLock() { close(fd_); }
+  SweepLock(const SweepLock&) = delete;
+  SweepLock& operator=(const SweepLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 std::vector<std::string> taskArgv(const std::string& program, const fs::path& dir, int index) {
   return {program, "sweep-task", dir.string(), std::to_string(index)};
@@ -330,6 +356,7 @@ int runSweep(const SweepOptions& o, const std::string& program) {
   if (o.print_only && o.out_dir.empty())
     throw std::runtime_error("--print-only needs --out (the tasks' folder)");
   const fs::path dir = prepareSweepFolder(o.out_dir);
+  const SweepLock lock(dir);  // one sweep at a time in a folder
   writeSweepPlanFiles(plan, dir.string());
   std::vector<int> wanted;
   int skipped = 0;
@@ -416,7 +443,8 @@ int runSweepTask(const std::string& sweep_dir, int index) {
     result.status = interruptRequested() ? sweep_status::kInterrupted : sweep_status::kError;
     result.message = e.what();
   }
-  result.wall_time_s = secondsSince(start);
+  // From the process's start: the whole task, as a scheduler runs it.
+  result.wall_time_s = secondsSinceProcessStart(start);
   writeTextFileAtomically(folder + "/result.json", sweepRunResultJson(result).dump(1) + "\n");
   std::cerr << "run " << index << ": " << result.status
             << (result.message.empty() ? "" : " (" + result.message + ")") << ", " << result.wall_time_s

@@ -290,10 +290,49 @@ std::string textHash(const std::string& text) {
   return hex;
 }
 
+namespace {
+
+// FNV-1a over a YAML tree: each scalar, key and nesting marked, without
+// emitting the text (yaml-cpp's emitter costs about 2 ms a scenario).
+void hashNode(const YAML::Node& node, std::uint64_t& h) {
+  auto feed = [&h](const std::string& text, char mark) {
+    for (const unsigned char c : text) {
+      h ^= c;
+      h *= 0x100000001b3ull;
+    }
+    h ^= static_cast<unsigned char>(mark);
+    h *= 0x100000001b3ull;
+  };
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      feed(node.Scalar(), 's');
+      break;
+    case YAML::NodeType::Sequence:
+      feed("", '[');
+      for (const YAML::Node& item : node) hashNode(item, h);
+      feed("", ']');
+      break;
+    case YAML::NodeType::Map:
+      feed("", '{');
+      for (const auto& entry : node) {
+        feed(entry.first.Scalar(), 'k');
+        hashNode(entry.second, h);
+      }
+      feed("", '}');
+      break;
+    default:
+      feed("", '~');
+  }
+}
+
+}  // namespace
+
 std::string scenarioHash(const Scenario& scenario) {
-  YAML::Emitter out;
-  out << scenario.effective;
-  return textHash(out.c_str());
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  hashNode(scenario.effective, h);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 SweepPlan loadSweep(const std::string& path) {

@@ -33,8 +33,8 @@ struct SweepRunResult {
   std::string status = sweep_status::kNotRun;
   std::string message;  // the error, or the bounds missed
   std::string host;
-  double wall_time_s = 0.0;
-  nlohmann::json metrics;  // the run's metrics.json (null when it made none)
+  double wall_time_s = 0.0;  // of the task, from its process's start
+  nlohmann::json metrics;    // the run's metrics.json (null when it made none)
 };
 
 // The folder of run index within a sweep's folder.
