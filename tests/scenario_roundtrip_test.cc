@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 TEST(ScenarioRoundTrip, EveryScenarioReadsBackFromItsEffectiveFile) {
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(std::string(BAXTER_SOURCE_DIR) + "/scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
+    // sweeps/ holds sweep files, not scenarios (tests/sweep_test.cc loads them).
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
     ++files;
     const Scenario original = loadScenario(entry.path().string());
     const std::string written = effectiveScenarioText(original);

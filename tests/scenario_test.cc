@@ -215,7 +215,8 @@ TEST(Scenario, EveryScenarioOfTheProjectLoads) {
   const std::filesystem::path root = std::filesystem::path(modelsDirectory()).parent_path() / "scenarios";
   int count = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
-    if (entry.path().extension() != ".yaml") continue;
+    // sweeps/ holds sweep files, not scenarios (tests/sweep_test.cc loads them).
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") continue;
     EXPECT_NO_THROW(loadScenario(entry.path().string())) << entry.path();
     ++count;
   }

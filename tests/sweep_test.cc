@@ -197,6 +197,17 @@ TEST(SweepPlan, TakesInputFilesByTheirPlaceFromTheBase) {
   fs::remove_all(dir);
 }
 
+TEST(SweepPlan, EverySweepFileOfTheProjectLoads) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kScenarios + "/sweeps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const SweepPlan plan = loadSweep(entry.path().string());
+    EXPECT_GT(plan.runs.size(), 1u) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 1);
+}
+
 TEST(RankCorrelation, IsSpearmansRho) {
   EXPECT_DOUBLE_EQ(rankCorrelation({1, 2, 3, 4}, {10, 20, 30, 1000}), 1.0);
   EXPECT_DOUBLE_EQ(rankCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);

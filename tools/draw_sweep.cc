@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -137,12 +138,14 @@ std::string captureOutput(const std::vector<std::string>& argv, const fs::path& 
   return output;
 }
 
-// The job ids a sweep submitted (slurm/jobs.txt, a line each).
+// The job ids a sweep submitted (slurm/jobs.txt, a line each: the id and
+// when it was submitted).
 std::vector<std::string> submittedJobs(const fs::path& dir) {
   std::vector<std::string> jobs;
   std::ifstream in(dir / "slurm" / "jobs.txt");
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) jobs.push_back(line);
+    const std::string id = line.substr(0, line.find(' '));
+    if (!id.empty()) jobs.push_back(id);
   }
   return jobs;
 }
@@ -201,13 +204,19 @@ std::vector<std::string> submitSlurm(const SweepOptions& o, const SweepPlan& pla
     if (!o.memory.empty()) argv.push_back("--mem=" + o.memory);
     for (const std::string& extra : o.sbatch_args) argv.push_back(extra);
     argv.push_back(script.string());
+    timespec submitted{};
+    clock_gettime(CLOCK_REALTIME, &submitted);
     std::string id = captureOutput(argv, slurm);
     id = id.substr(0, id.find_first_of(";\n"));
     if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
       throw std::runtime_error("sbatch gave no job id (it said: " + id + ")");
     ids.push_back(id);
+    // The id and when sbatch was called (seconds since 1970).
     std::ofstream jobs(slurm / "jobs.txt", std::ios::app);
-    jobs << id << "\n";
+    char when[48];
+    std::snprintf(when, sizeof when, "%.3f",
+                  static_cast<double>(submitted.tv_sec) + submitted.tv_nsec * 1e-9);
+    jobs << id << " " << when << "\n";
     std::fprintf(stderr, "  sweep: submitted job %s, %zu tasks (runs %s, + %d)\n", id.c_str(), tasks.size(),
                  arrayRanges(tasks).c_str(), offset);
   }

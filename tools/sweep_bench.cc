@@ -25,12 +25,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double realTimeNow() {
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  return static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9;
-}
-
 double modificationTime(const fs::path& file) {
   struct stat status {};
   if (stat(file.c_str(), &status) != 0) return 0.0;
@@ -113,9 +107,13 @@ nlohmann::json measureSweeps(const std::string& program, const std::string& scen
   if (std::getenv("SLURM_CONF")) {
     const fs::path small = work / "small.yaml";
     std::ofstream(small) << "name: slurm bench\nscenarios: " << scenario << "\ndraws: 2\n";
-    const double submitted = realTimeNow();
     timed({program, "sweep", small.string(), "--out", (work / "slurm").string(), "--slurm"},
           work / "slurm.log");
+    // When sbatch was called, as the sweep recorded it.
+    std::ifstream jobs(work / "slurm" / "slurm" / "jobs.txt");
+    std::string id;
+    double submitted = 0.0;
+    if (!(jobs >> id >> submitted)) throw std::runtime_error("the Slurm sweep recorded no submission");
     double worst = 0.0;
     const SweepCollection s = collectSweep((work / "slurm").string());
     for (const SweepRunResult& r : s.results) {

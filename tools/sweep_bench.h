@@ -19,7 +19,7 @@ namespace baxter {
 //                          run's), process wall: results.sqlite, sweep.html and the box plots
 //   slurm_task_overhead_s  with SLURM_CONF set (a cluster to submit to): for a sweep of 2 runs
 //                          submitted as a job array on a node with at least 2 CPUs, the largest of
-//                          (result written - submitted - the task's own wall time, from its
+//                          (result written - sbatch called - the task's own wall time, from its
 //                          process's start)
 // program is baxter-draw; work_dir a scratch folder (removed at the end).
 nlohmann::json measureSweeps(const std::string& program, const std::string& scenarios_dir, int runs,
