@@ -325,6 +325,11 @@ TEST_F(SlurmSweepTest, NoWaitReturnsAtOnceAndCollectGathersLater) {
             0)
       << log("submit");
   EXPECT_NE(log("submit").find("sweep-collect"), std::string::npos) << log("submit");
+  // While its tasks run (a drawing takes seconds), the sweep again on the
+  // same folder is refused: it would run them twice.
+  const ChildExit twice = run({"sweep", sweep.string(), "--out", out.string(), "--slurm"}, "twice");
+  EXPECT_EQ(twice.exit_code, 1) << log("twice");
+  EXPECT_NE(log("twice").find("still queued in Slurm"), std::string::npos) << log("twice");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   for (;;) {
     const SweepCollection c = collectSweep(out.string());

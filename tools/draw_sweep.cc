@@ -366,6 +366,18 @@ int runSweep(const SweepOptions& o, const std::string& program) {
     throw std::runtime_error("--print-only needs --out (the tasks' folder)");
   const fs::path dir = prepareSweepFolder(o.out_dir);
   const SweepLock lock(dir);  // one sweep at a time in a folder
+  // Tasks of an earlier --slurm call still queued would run twice.
+  const std::vector<std::string> earlier_jobs = submittedJobs(dir);
+  if (!earlier_jobs.empty()) {
+    const int queued = queuedTasks(earlier_jobs, dir / "slurm");
+    if (queued > 0) {
+      std::string ids;
+      for (const std::string& job : earlier_jobs) ids += " " + job;
+      throw std::runtime_error(dir.string() + ": " + std::to_string(queued) +
+                               " tasks of this sweep are still queued in Slurm (jobs" + ids +
+                               "); wait for them (baxter-draw sweep-status) or scancel them first");
+    }
+  }
   writeSweepPlanFiles(plan, dir.string());
   std::vector<int> wanted;
   int skipped = 0;
