@@ -32,10 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 // One line of progress on a terminal, redrawn in place; elsewhere a line
 // every tenth of the way.
 class ProgressLine {

@@ -41,6 +41,11 @@ RunOutcome runScenario(const RunOptions& options);
 // recorded on the robot (run.bag of a ROS run), into out_dir.
 RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir);
 
+// Seconds on the steady clock since start.
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Seconds since this process started, by its start time in /proc/self/stat,
 // so that a wall time includes loading the program and its libraries;
 // seconds since fallback when that cannot be read.

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "draw_run.h"
 #include "io/child_process.h"
 #include "io/text_file.h"
 #include "sweep/sweep_results.h"
@@ -20,10 +21,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 double modificationTime(const fs::path& file) {
   struct stat status {};
