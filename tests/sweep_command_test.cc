@@ -318,6 +318,43 @@ TEST_F(SlurmSweepTest, AJobArrayGivesTheSameResultsAsLocalRuns) {
   EXPECT_NE(log("status").find("0 tasks pending or running"), std::string::npos) << log("status");
 }
 
+TEST_F(SlurmSweepTest, ATaskKilledBySlurmIsRecordedAsAnError) {
+  const fs::path sweep = writeSweep("killed", "scenarios: mark.yaml\ndraws: 1\n");
+  const fs::path out = root_ / "out";
+  ChildSpec spec;
+  spec.argv = {kProgram, "sweep", sweep.string(), "--out", out.string(), "--slurm"};
+  spec.stdout_path = (root_ / "sweep.log").string();
+  spec.stderr_path = "=stdout";
+  const pid_t pid = startChild(spec);
+  ASSERT_GT(pid, 0);
+  // Once the task runs (Slurm has opened its log), it is killed as a time
+  // or memory limit would: SIGKILL, no chance to write its result.
+  const fs::path task_log = out / "slurm" / "task-0-0.log";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(task_log) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(task_log)) << log("sweep");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::string job;
+  std::ifstream(out / "slurm" / "jobs.txt") >> job;
+  ChildSpec cancel;
+  cancel.argv = {"scancel", "--full", "--signal=KILL", job};
+  cancel.stdout_path = (root_ / "scancel.log").string();
+  cancel.stderr_path = "=stdout";
+  ASSERT_TRUE(runChild(cancel).succeeded()) << log("scancel");
+  const ChildExit exit = waitChild(pid);
+  EXPECT_EQ(exit.exit_code, 1) << log("sweep");
+  const SweepCollection c = collectSweep(out.string());
+  ASSERT_EQ(c.results.size(), 1u);
+  EXPECT_EQ(c.results[0].status, sweep_status::kError) << log("sweep");
+  // Slurm sends SIGTERM first (the task writes that it was stopped), then
+  // SIGKILL (it writes nothing): either way the run is an error, not a run
+  // to do again unasked.
+  EXPECT_NE(c.results[0].message.find("the run's Slurm task"), std::string::npos) << c.results[0].message;
+  EXPECT_EQ(run({"sweep", sweep.string(), "--out", out.string(), "--print-only"}, "again").exit_code, 0);
+  EXPECT_NE(log("again").find("0 to run, 1 already done"), std::string::npos) << log("again");
+}
+
 TEST_F(SlurmSweepTest, NoWaitReturnsAtOnceAndCollectGathersLater) {
   const fs::path sweep = writeSweep("later", "scenarios: mark.yaml\ndraws: 2\n");
   const fs::path out = root_ / "out";

@@ -219,6 +219,23 @@ std::vector<std::string> submitSlurm(const SweepOptions& o, const SweepPlan& pla
   return ids;
 }
 
+// A run whose task says it was interrupted, when the sweep itself was not
+// stopped, was stopped from outside: it is recorded as an error saying so
+// (run again only with --retry-failed), not as interrupted (run again).
+void recordOutsideStops(const SweepPlan& plan, const fs::path& dir, const std::vector<int>& indices,
+                        const std::string& message) {
+  for (const int index : indices) {
+    const std::string path = sweepRunFolder(dir.string(), index) + "/result.json";
+    SweepRunResult r = readSweepRunResult(path);
+    if (r.index != index || r.hash != plan.runs[static_cast<size_t>(index)].hash ||
+        r.status != sweep_status::kInterrupted)
+      continue;
+    r.status = sweep_status::kError;
+    r.message = message;
+    writeTextFileAtomically(path, sweepRunResultJson(r).dump(1) + "\n");
+  }
+}
+
 // Waits until every wanted run has its result or Slurm holds none of the
 // jobs' tasks any more; a line of progress whenever the count changes.
 void waitForSlurm(const fs::path& dir, const SweepPlan& plan, const std::vector<int>& wanted,
@@ -253,18 +270,38 @@ void waitForSlurm(const fs::path& dir, const SweepPlan& plan, const std::vector<
           const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), *it) + "/result.json");
           it = r.index == *it && r.status != sweep_status::kNotRun ? pending.erase(it) : std::next(it);
         }
+        // A task that left the queue without its file was killed (a time
+        // or memory limit, a node lost): an error, as a local task's crash.
+        for (const int index : pending) {
+          SweepRunResult lost;
+          lost.index = index;
+          lost.hash = plan.runs[static_cast<size_t>(index)].hash;
+          lost.status = sweep_status::kError;
+          lost.message = "the run's Slurm task left the queue without a result (killed; see " +
+                         (dir / "slurm").string() + "/task-*-" + std::to_string(index % 1000) + ".log)";
+          writeTextFileAtomically(sweepRunFolder(dir.string(), index) + "/result.json",
+                                  sweepRunResultJson(lost).dump(1) + "\n");
+        }
         if (!pending.empty())
           std::fprintf(stderr,
-                       "  sweep: the jobs left the queue with %zu runs not done (see %s/task-*.log)\n",
-                       pending.size(), (dir / "slurm").string().c_str());
+                       "  sweep: the jobs left the queue with %zu runs not done (recorded as errors)\n",
+                       pending.size());
         break;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
-  if (interruptRequested())
+  if (interruptRequested()) {
     std::fprintf(stderr,
                  "  sweep: stopped waiting; the jobs go on (scancel stops them; sweep-collect gathers)\n");
+    return;
+  }
+  // A task stopped by a signal while the sweep itself was not stopped was
+  // stopped by Slurm (scancel, its time limit, preemption): killed, an error.
+  recordOutsideStops(
+      plan, dir, wanted,
+      "the run's Slurm task was stopped by a signal (scancel, its time limit or preemption; see " +
+          (dir / "slurm").string() + "/task-*.log)");
 }
 
 int exitStatusOf(const SweepCollection& c) {
@@ -336,6 +373,8 @@ std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::s
     if (r.index == job.index && r.status != sweep_status::kNotRun) return about + ": " + r.status;
     return about + ": " + jobStatus(job) + ", no result (see " + job.log + ")";
   });
+  if (!interruptRequested())
+    recordOutsideStops(plan, dir, wanted, "the run's task was stopped by a signal from outside the sweep");
   // A task that died without its file (a crash) is recorded here, so that
   // the database says why.
   for (const CompareJob& job : queue) {
