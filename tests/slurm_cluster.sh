@@ -155,30 +155,32 @@ our_processes() {
     echo "${!ours[@]}"
 }
 
+# Wait up to $1 tenths of a second for the processes $2... to exit; leaves
+# those still alive in the global array "alive"; returns 0 when none is.
+wait_gone() {
+    local tenths=$1 pid i
+    shift
+    for ((i = 0; i < tenths; i++)); do
+        alive=()
+        for pid in "$@"; do
+            proc_alive "$pid" && alive+=("$pid")
+        done
+        ((${#alive[@]})) || return 0
+        sleep 0.1
+    done
+    return 1
+}
+
 # Send TERM to the given processes, wait up to STOP_GRACE seconds, then KILL
 # those still alive and wait for them to disappear.
 terminate() {
-    local pids=("$@") pid alive i
+    local pids=("$@")
     ((${#pids[@]})) || return 0
     kill -TERM "${pids[@]}" 2>/dev/null
-    for ((i = 0; i < STOP_GRACE * 10; i++)); do
-        alive=()
-        for pid in "${pids[@]}"; do
-            proc_alive "$pid" && alive+=("$pid")
-        done
-        ((${#alive[@]})) || return 0
-        sleep 0.1
-    done
+    wait_gone $((STOP_GRACE * 10)) "${pids[@]}" && return 0
     log "killing unresponsive processes: ${alive[*]}"
     kill -KILL "${alive[@]}" 2>/dev/null
-    for ((i = 0; i < 50; i++)); do
-        alive=()
-        for pid in "${pids[@]}"; do
-            proc_alive "$pid" && alive+=("$pid")
-        done
-        ((${#alive[@]})) || return 0
-        sleep 0.1
-    done
+    wait_gone 50 "${pids[@]}" && return 0
     log "processes did not exit: ${alive[*]}"
 }
 

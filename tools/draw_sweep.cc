@@ -219,20 +219,34 @@ std::vector<std::string> submitSlurm(const SweepOptions& o, const SweepPlan& pla
   return ids;
 }
 
+// Run index's result, when it is of the plan's scenario ("not run" else).
+SweepRunResult resultOf(const SweepPlan& plan, const fs::path& dir, int index) {
+  return readSweepRunResult(dir.string(), index, plan.runs[static_cast<size_t>(index)].hash);
+}
+
+// Records run index as an error with message (a task that ended without
+// writing its result), so that the database says why.
+void recordRunError(const SweepPlan& plan, const fs::path& dir, int index, const std::string& message) {
+  SweepRunResult error;
+  error.index = index;
+  error.hash = plan.runs[static_cast<size_t>(index)].hash;
+  error.status = sweep_status::kError;
+  error.message = message;
+  error.host = hostName();
+  writeSweepRunResult(dir.string(), error);
+}
+
 // A run whose task says it was interrupted, when the sweep itself was not
 // stopped, was stopped from outside: it is recorded as an error saying so
 // (run again only with --retry-failed), not as interrupted (run again).
 void recordOutsideStops(const SweepPlan& plan, const fs::path& dir, const std::vector<int>& indices,
                         const std::string& message) {
   for (const int index : indices) {
-    const std::string path = sweepRunFolder(dir.string(), index) + "/result.json";
-    SweepRunResult r = readSweepRunResult(path);
-    if (r.index != index || r.hash != plan.runs[static_cast<size_t>(index)].hash ||
-        r.status != sweep_status::kInterrupted)
-      continue;
+    SweepRunResult r = resultOf(plan, dir, index);
+    if (r.status != sweep_status::kInterrupted) continue;
     r.status = sweep_status::kError;
     r.message = message;
-    writeTextFileAtomically(path, sweepRunResultJson(r).dump(1) + "\n");
+    writeSweepRunResult(dir.string(), r);
   }
 }
 
@@ -245,15 +259,11 @@ void waitForSlurm(const fs::path& dir, const SweepPlan& plan, const std::vector<
   auto last_queue_check = Clock::now() - std::chrono::seconds(10);
   size_t reported = 0;
   while (!pending.empty() && !interruptRequested()) {
-    for (auto it = pending.begin(); it != pending.end();) {
-      const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), *it) + "/result.json");
-      if (r.index == *it && r.hash == plan.runs[static_cast<size_t>(*it)].hash &&
-          r.status != sweep_status::kNotRun) {
-        it = pending.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    auto gather = [&] {
+      for (auto it = pending.begin(); it != pending.end();)
+        it = resultOf(plan, dir, *it).status != sweep_status::kNotRun ? pending.erase(it) : std::next(it);
+    };
+    gather();
     const size_t done = wanted.size() - pending.size();
     if (done != reported) {
       std::fprintf(stderr, "  sweep: %zu of %zu runs done, %.0f s\n", done, wanted.size(),
@@ -266,22 +276,13 @@ void waitForSlurm(const fs::path& dir, const SweepPlan& plan, const std::vector<
       if (queuedTasks(jobs, dir / "slurm") == 0) {
         // A last look: a task may have written its file as it left the queue.
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        for (auto it = pending.begin(); it != pending.end();) {
-          const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), *it) + "/result.json");
-          it = r.index == *it && r.status != sweep_status::kNotRun ? pending.erase(it) : std::next(it);
-        }
+        gather();
         // A task that left the queue without its file was killed (a time
         // or memory limit, a node lost): an error, as a local task's crash.
-        for (const int index : pending) {
-          SweepRunResult lost;
-          lost.index = index;
-          lost.hash = plan.runs[static_cast<size_t>(index)].hash;
-          lost.status = sweep_status::kError;
-          lost.message = "the run's Slurm task left the queue without a result (killed; see " +
-                         (dir / "slurm").string() + "/task-*-" + std::to_string(index % 1000) + ".log)";
-          writeTextFileAtomically(sweepRunFolder(dir.string(), index) + "/result.json",
-                                  sweepRunResultJson(lost).dump(1) + "\n");
-        }
+        for (const int index : pending)
+          recordRunError(plan, dir, index,
+                         "the run's Slurm task left the queue without a result (killed; see " +
+                             (dir / "slurm").string() + "/task-*-" + std::to_string(index % 1000) + ".log)");
         if (!pending.empty())
           std::fprintf(stderr,
                        "  sweep: the jobs left the queue with %zu runs not done (recorded as errors)\n",
@@ -368,9 +369,9 @@ std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::s
     queue.push_back(job);
   }
   runCompareJobs(queue, jobs, what, [&](const CompareJob& job) {
-    const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), job.index) + "/result.json");
+    const SweepRunResult r = resultOf(plan, dir, job.index);
     const std::string about = "run " + std::to_string(job.index) + ", " + job.name;
-    if (r.index == job.index && r.status != sweep_status::kNotRun) return about + ": " + r.status;
+    if (r.status != sweep_status::kNotRun) return about + ": " + r.status;
     return about + ": " + jobStatus(job) + ", no result (see " + job.log + ")";
   });
   if (!interruptRequested())
@@ -378,18 +379,11 @@ std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::s
   // A task that died without its file (a crash) is recorded here, so that
   // the database says why.
   for (const CompareJob& job : queue) {
-    const std::string path = sweepRunFolder(dir.string(), job.index) + "/result.json";
-    const SweepRunResult r = readSweepRunResult(path);
-    if (!job.done || interruptRequested() || (r.index == job.index && r.status != sweep_status::kNotRun))
+    if (!job.done || interruptRequested() || resultOf(plan, dir, job.index).status != sweep_status::kNotRun)
       continue;
     if (job.exit.signal == 0 && job.exit.started && job.exit.exit_code >= 128) continue;  // interrupted
-    SweepRunResult crashed;
-    crashed.index = job.index;
-    crashed.hash = plan.runs[static_cast<size_t>(job.index)].hash;
-    crashed.status = sweep_status::kError;
-    crashed.message = "the run's task ended without a result (" + jobStatus(job) + "; see " + job.log + ")";
-    crashed.host = hostName();
-    writeTextFileAtomically(path, sweepRunResultJson(crashed).dump(1) + "\n");
+    recordRunError(plan, dir, job.index,
+                   "the run's task ended without a result (" + jobStatus(job) + "; see " + job.log + ")");
   }
   return queue;
 }
@@ -417,8 +411,7 @@ int runSweep(const SweepOptions& o, const std::string& program) {
   std::vector<int> wanted;
   int skipped = 0;
   for (const SweepRun& run : plan.runs) {
-    const SweepRunResult r = readSweepRunResult(sweepRunFolder(dir.string(), run.index) + "/result.json");
-    if (r.index == run.index && !sweepRunWanted(r, run.hash, o.retry_failed)) {
+    if (!sweepRunWanted(resultOf(plan, dir, run.index), run.hash, o.retry_failed)) {
       ++skipped;
       continue;
     }
@@ -501,7 +494,7 @@ int runSweepTask(const std::string& sweep_dir, int index) {
   }
   // From the process's start: the whole task, as a scheduler runs it.
   result.wall_time_s = secondsSinceProcessStart(start);
-  writeTextFileAtomically(folder + "/result.json", sweepRunResultJson(result).dump(1) + "\n");
+  writeSweepRunResult(dir.string(), result);
   std::cerr << "run " << index << ": " << result.status
             << (result.message.empty() ? "" : " (" + result.message + ")") << ", " << result.wall_time_s
             << " s on " << result.host << "\n";

@@ -27,8 +27,8 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
+// FNV-1a of text, continued from h.
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ull) {
   for (const unsigned char c : text) {
     h ^= c;
     h *= 0x100000001b3ull;
@@ -284,25 +284,12 @@ std::uint64_t drawSeed(std::uint64_t master_seed, int draw) {
   return splitmix64(splitmix64(master_seed) + static_cast<std::uint64_t>(draw)) % ((1ull << 30) + 1);
 }
 
-std::string textHash(const std::string& text) {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
-  return hex;
-}
-
 namespace {
 
 // FNV-1a over a YAML tree: each scalar, key and nesting marked, without
 // emitting the text (yaml-cpp's emitter costs about 2 ms a scenario).
 void hashNode(const YAML::Node& node, std::uint64_t& h) {
-  auto feed = [&h](const std::string& text, char mark) {
-    for (const unsigned char c : text) {
-      h ^= c;
-      h *= 0x100000001b3ull;
-    }
-    h ^= static_cast<unsigned char>(mark);
-    h *= 0x100000001b3ull;
-  };
+  auto feed = [&h](const std::string& text, char mark) { h = fnv1a(std::string(1, mark), fnv1a(text, h)); };
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       feed(node.Scalar(), 's');
@@ -328,7 +315,7 @@ void hashNode(const YAML::Node& node, std::uint64_t& h) {
 }  // namespace
 
 std::string scenarioHash(const Scenario& scenario) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
+  std::uint64_t h = fnv1a("");
   hashNode(scenario.effective, h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

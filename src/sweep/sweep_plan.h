@@ -109,9 +109,6 @@ SweepPlan loadSweepText(const std::string& text, const std::string& name_for_err
 // the seed lies in a scenario's seed range [0, 2^30].
 std::uint64_t drawSeed(std::uint64_t master_seed, int draw);
 
-// A stable 64-bit hash (FNV-1a) of a text, as 16 hexadecimal digits.
-std::string textHash(const std::string& text);
-
 // What identifies a run's scenario: the hash of its effective scenario
 // (every field with its value, defaults filled in), so that a run done
 // with other defaults is not taken for done.

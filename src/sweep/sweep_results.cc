@@ -45,6 +45,14 @@ double metricOf(const SweepRunResult& r, const std::string& name) {
   return kNaN;
 }
 
+// A varied field's value as written into the plan, as a number; NaN when
+// it is not one (a controller's name).
+double numberOf(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end && *end == '\0' && std::isfinite(value) ? value : kNaN;
+}
+
 std::string number(double value, int precision = 3) {
   if (!std::isfinite(value)) return "n/a";
   char text[48];
@@ -168,6 +176,20 @@ SweepRunResult readSweepRunResult(const std::string& path) {
   return r;
 }
 
+SweepRunResult readSweepRunResult(const std::string& sweep_dir, int index, const std::string& hash) {
+  SweepRunResult r = readSweepRunResult(sweepRunFolder(sweep_dir, index) + "/result.json");
+  if (r.index != index || r.hash != hash) {
+    r = SweepRunResult{};
+    r.index = index;
+  }
+  return r;
+}
+
+void writeSweepRunResult(const std::string& sweep_dir, const SweepRunResult& result) {
+  writeTextFileAtomically(sweepRunFolder(sweep_dir, result.index) + "/result.json",
+                          sweepRunResultJson(result).dump(1) + "\n");
+}
+
 bool sweepRunWanted(const SweepRunResult& r, const std::string& hash, bool retry_failed) {
   if (r.status == sweep_status::kNotRun || r.status == sweep_status::kInterrupted) return true;
   if (r.hash != hash) return true;
@@ -186,14 +208,8 @@ SweepCollection collectSweep(const std::string& sweep_dir) {
   if (!c.plan.contains("runs") || !c.plan["runs"].is_array())
     throw std::runtime_error(plan_path + ": not a sweep plan (no runs)");
   for (const nlohmann::json& run : c.plan["runs"]) {
-    const int index = run.value("index", -1);
-    SweepRunResult r = readSweepRunResult(sweepRunFolder(sweep_dir, index) + "/result.json");
-    // A result of another scenario (the sweep file changed since) is not this run's.
-    if (r.index != index || r.hash != run.value("hash", std::string())) {
-      r = SweepRunResult{};
-      r.index = index;
-    }
-    c.results.push_back(std::move(r));
+    c.results.push_back(
+        readSweepRunResult(sweep_dir, run.value("index", -1), run.value("hash", std::string())));
   }
   return c;
 }
@@ -326,9 +342,8 @@ void writeSweepDatabase(const SweepCollection& c, const std::string& path) {
         const nlohmann::json& values = run.value("values", nlohmann::json::object());
         const std::string value = values.value(f, std::string());
         // A number as a number, so that SQL compares it as one.
-        char* end = nullptr;
-        const double as_number = std::strtod(value.c_str(), &end);
-        if (!value.empty() && end && *end == '\0' && std::isfinite(as_number))
+        const double as_number = numberOf(value);
+        if (std::isfinite(as_number))
           sqlite3_bind_double(s, k++, as_number);
         else
           text(value);
@@ -455,9 +470,7 @@ std::string writeSweepReport(const SweepCollection& c, const std::string& sweep_
       const SweepRunResult& r = c.results[i];
       if (r.status == sweep_status::kNotRun || r.status == sweep_status::kInterrupted) continue;
       const std::string text = plan["runs"][i].value("values", nlohmann::json::object()).value(imp.field, "");
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      x.push_back(end && *end == '\0' && !text.empty() ? value : kNaN);
+      x.push_back(numberOf(text));
       score.push_back(runScore(r));
       failed.push_back(r.status == sweep_status::kPassed ? 0.0 : 1.0);
     }
@@ -549,8 +562,7 @@ std::string writeSweepReport(const SweepCollection& c, const std::string& sweep_
       << "</h3>\n<table><tr>";
     for (size_t i : order) {
       const SweepRunResult& r = c.results[i];
-      char folder[32];
-      std::snprintf(folder, sizeof folder, "runs/%06zu", i);
+      const std::string folder = sweepRunFolder("", static_cast<int>(i));  // runs/NNNNNN
       const fs::path drawn = dir / folder / "out" / "drawn.png";
       std::error_code error;
       h << "<td>run " << i << " (seed " << plan["runs"][i].value("seed", 0) << ")<br>";

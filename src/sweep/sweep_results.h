@@ -46,6 +46,15 @@ nlohmann::json sweepRunResultJson(const SweepRunResult& result);
 // (a task killed before it wrote its file).
 SweepRunResult readSweepRunResult(const std::string& path);
 
+// Run index's result in a sweep's folder when it is a result of the
+// scenario with that hash; otherwise "not run" (a result of another
+// scenario, the sweep file changed since, is not this run's).
+SweepRunResult readSweepRunResult(const std::string& sweep_dir, int index, const std::string& hash);
+
+// Writes a run's result file (runs/NNNNNN/result.json of result.index),
+// atomically.
+void writeSweepRunResult(const std::string& sweep_dir, const SweepRunResult& result);
+
 // Whether a run needs running again: never ended, interrupted, run with
 // another scenario (the sweep file changed), or it failed and retry_failed.
 bool sweepRunWanted(const SweepRunResult& result, const std::string& hash, bool retry_failed);
