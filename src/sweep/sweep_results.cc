@@ -430,7 +430,8 @@ std::string writeSweepReport(const SweepCollection& c, const std::string& sweep_
   const int width = std::max(640, std::min(2400, static_cast<int>(120 + 70 * group_count)));
   script << "# The sweep's box plots (sweep.html): for each group the smallest value, the quartiles and the\n"
             "# largest, from sweep_boxes.dat.\n"
-         << "set terminal pngcairo size " << width << ",360 font 'sans,10'\nset datafile missing 'NaN'\n"
+         << "set terminal pngcairo noenhanced size " << width
+         << ",360 font 'sans,10'\nset datafile missing 'NaN'\n"
          << "set style fill solid 0.3\nset boxwidth 0.5\nset grid ytics\nset key off\nset xrange [0.3:"
          << group_count + 0.7 << "]\nset xtics 1\nset xlabel 'group'\n";
   for (size_t k = 0; k < metrics.size(); ++k) {
