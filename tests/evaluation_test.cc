@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include <opencv2/ximgproc.hpp>
+
 #include "evaluation/drawing_evaluation.h"
 #include "mujoco_twin.h"
 #include "vision/sheet_estimation.h"
@@ -32,6 +34,33 @@ SheetPolylines rectangle(double w, double h, const Eigen::Vector2d& offset = Eig
   }
   path.push_back(offset + corners[4]);
   return {path};
+}
+
+// centreLineOf thins only the ink's bounding box: the line must be the one
+// the whole image's thinning gives, for ink anywhere, up to the image's
+// edges, and for none.
+TEST(Evaluation, TheCentreLineOfTheInksBoxIsTheWholeImagesCentreLine) {
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> x(-20, 780), y(-20, 560), width(1, 9);
+  for (int trial = 0; trial < 12; ++trial) {
+    cv::Mat ink = cv::Mat::zeros(540, 760, CV_8UC1);
+    for (int k = 0; k < trial; ++k) {
+      cv::line(ink, {x(random), y(random)}, {x(random), y(random)}, cv::Scalar(255), width(random));
+      cv::circle(ink, {x(random), y(random)}, 5 + width(random) * 6, cv::Scalar(255), width(random));
+    }
+    if (trial == 11) {  // along the edges
+      ink.row(0).setTo(255);
+      ink.col(759).setTo(255);
+    }
+    cv::Mat whole;
+    cv::ximgproc::thinning(ink, whole, cv::ximgproc::THINNING_GUOHALL);
+    const cv::Mat boxed = centreLineOf(ink);
+    ASSERT_EQ(boxed.size(), ink.size());
+    EXPECT_EQ(cv::countNonZero(boxed != whole), 0) << "trial " << trial;
+    if (trial > 0) {
+      EXPECT_GT(cv::countNonZero(boxed), 0);
+    }
+  }
 }
 
 TEST(Evaluation, IdenticalDrawingsScoreZero) {

@@ -61,8 +61,19 @@ DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, i
 }
 
 cv::Mat centreLineOf(const cv::Mat& ink) {
-  cv::Mat centre_line;
-  cv::ximgproc::thinning(ink, centre_line, cv::ximgproc::THINNING_GUOHALL);
+  // Thinning passes over the whole image until nothing changes, and a
+  // pixel changes only by its 3 x 3 neighbourhood: the ink's bounding box
+  // with a pixel of blank around it gives the same line, in a fraction of
+  // the time for a drawing that fills part of the sheet.
+  cv::Mat centre_line = cv::Mat::zeros(ink.size(), CV_8UC1);
+  std::vector<cv::Point> inked;
+  cv::findNonZero(ink, inked);
+  if (inked.empty()) return centre_line;
+  cv::Rect box = cv::boundingRect(inked);
+  box = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & cv::Rect(cv::Point(0, 0), ink.size());
+  cv::Mat thinned;
+  cv::ximgproc::thinning(ink(box), thinned, cv::ximgproc::THINNING_GUOHALL);
+  thinned.copyTo(centre_line(box));
   return centre_line;
 }
 
