@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "control/force_band.h"
 #include "evaluation/drawing_evaluation.h"
@@ -277,15 +278,45 @@ TEST(PlotScript, ItsColumnsAreTheLogs) {
   const std::string script = plotScript(ForceBand());
   EXPECT_NE(script.find("using 1:(column(2+i)) with lines lw 1.5 title 'measured'"), std::string::npos);
   EXPECT_NE(script.find("using 1:(column(9+i)) with lines dt 2"), std::string::npos);
-  EXPECT_NE(script.find("using 1:(column(30+i)) with lines title word(names, i+1)"), std::string::npos);
+  EXPECT_NE(script.find("using 1:(column(16+i)) with lines title word(names, i+1)"), std::string::npos);
   EXPECT_NE(script.find("rect from graph 0, first 3.5 to graph 1, first 5 "), std::string::npos);
   // Every column named in the script is one of the log's.
   const std::regex named("using 1:'([a-z_]+)'");
   int names = 0;
   for (auto it = std::sregex_iterator(script.begin(), script.end(), named); it != std::sregex_iterator();
        ++it, ++names)
-    EXPECT_NO_THROW(logColumnNumber((*it)[1].str())) << (*it)[1].str();
+    EXPECT_NO_THROW(plotColumnNumber((*it)[1].str())) << (*it)[1].str();
   EXPECT_EQ(names, 6);
+  // plot_data.csv holds those columns and no others, with the log's values.
+  EXPECT_EQ(plotColumns().size(), 28u);
+  EXPECT_THROW(plotColumnNumber("dq0"), std::logic_error);
+  SessionTick tick;
+  tick.time = 2.5;
+  tick.q[0] = 0.25;
+  tick.commanded_torque[6] = -1.5;
+  tick.normal_force = 4.25;
+  const std::string path = ::testing::TempDir() + "/report_plot_data.csv";
+  writeLogCsv(path, {tick, tick, tick}, Eigen::Isometry3d::Identity(), 2, plotColumns());
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  std::string expected_header;
+  for (const std::string& name : plotColumns())
+    expected_header += (expected_header.empty() ? "" : ",") + name;
+  EXPECT_EQ(header, expected_header);
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream split(row);
+    for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), plotColumns().size());
+    EXPECT_EQ(cells[0], "2.5000");
+    EXPECT_EQ(cells[static_cast<size_t>(plotColumnNumber("q0") - 1)], "0.25");
+    EXPECT_EQ(cells[static_cast<size_t>(plotColumnNumber("torque6") - 1)], "-1.5");
+    EXPECT_EQ(cells[static_cast<size_t>(plotColumnNumber("normal_force_n") - 1)], "4.25");
+  }
+  EXPECT_EQ(rows, 2);  // every second of three ticks
 }
 
 TEST(CompareStatistics, MeanStdAndTheThesisValues) {

@@ -124,7 +124,7 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
   if (drew) {
     // The plots need no more points than they have pixels across.
     writeLogCsv((partial / "plot_data.csv").string(), result.log, result.sheet.rMo,
-                std::max<size_t>(1, result.log.size() / 1500));
+                std::max<size_t>(1, result.log.size() / 1500), plotColumns());
     ForceBand band;
     band.min = metrics["pen_force_band_n"][0].get<double>();
     band.max = metrics["pen_force_band_n"][1].get<double>();

@@ -1,18 +1,43 @@
 #include "report/plot_script.h"
 
 #include <sstream>
+#include <stdexcept>
 
 #include "report/run_log.h"
 
 namespace baxter {
 
+const std::vector<std::string>& plotColumns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> drawn = {"time_s",         "pen_height_m", "force_x",        "force_y",
+                                      "normal_force_n", "true_force_n", "height_offset_m"};
+    for (const char* group : {"q", "q_des", "torque"})
+      for (int i = 0; i < kArmJoints; ++i) drawn.push_back(group + std::to_string(i));
+    std::vector<std::string> ordered;
+    for (const LogColumn& column : logColumns()) {
+      for (const std::string& name : drawn)
+        if (name == column.name) ordered.push_back(name);
+    }
+    return ordered;
+  }();
+  return columns;
+}
+
+int plotColumnNumber(const std::string& name) {
+  const std::vector<std::string>& columns = plotColumns();
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i) + 1;
+  throw std::logic_error("the plots draw no column " + name);
+}
+
 std::string plotScript(const ForceBand& band) {
   // Joint columns by number: gnuplot's column() within a loop.
-  const std::string q = std::to_string(logColumnNumber("q0"));
-  const std::string q_desired = std::to_string(logColumnNumber("q_des0"));
-  const std::string torque = std::to_string(logColumnNumber("torque0"));
+  const std::string q = std::to_string(plotColumnNumber("q0"));
+  const std::string q_desired = std::to_string(plotColumnNumber("q_des0"));
+  const std::string torque = std::to_string(plotColumnNumber("torque0"));
   std::ostringstream g;
-  g << "# Plots of a drawing's log (plot_data.csv: every few ticks of log.csv); run `gnuplot plots.gp`\n"
+  g << "# Plots of a drawing's log (plot_data.csv: the plotted columns of every few ticks of log.csv); run "
+       "`gnuplot plots.gp`\n"
        "# in this folder to redraw them.\n"
        "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
        "set terminal pngcairo size 1400,1000 font 'sans,10'\n"

@@ -1,5 +1,6 @@
 #include "report/run_log.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -10,8 +11,8 @@ namespace {
 
 std::vector<LogColumn> buildColumns() {
   std::vector<LogColumn> columns;
-  columns.push_back(
-      {"time_s", [](const SessionTick& t, const Eigen::Isometry3d&) { return t.time; }, "%.4f"});
+  columns.push_back({"time_s", [](const SessionTick& t, const Eigen::Isometry3d&) { return t.time; },
+                     std::chars_format::fixed, 4});
   const std::pair<const char*, JointVector SessionTick::*> joints[] = {
       {"q", &SessionTick::q},
       {"q_des", &SessionTick::q_desired},
@@ -50,13 +51,13 @@ std::vector<LogColumn> buildColumns() {
       {"height_offset_m", [](const SessionTick& t, const Eigen::Isometry3d&) { return t.height_offset; }});
   columns.push_back({"contact",
                      [](const SessionTick& t, const Eigen::Isometry3d&) { return t.contact ? 1.0 : 0.0; },
-                     "%.0f"});
+                     std::chars_format::fixed, 0});
   columns.push_back({"drawing",
                      [](const SessionTick& t, const Eigen::Isometry3d&) { return t.drawing ? 1.0 : 0.0; },
-                     "%.0f"});
+                     std::chars_format::fixed, 0});
   columns.push_back(
       {"stroke", [](const SessionTick& t, const Eigen::Isometry3d&) { return static_cast<double>(t.stroke); },
-       "%.0f"});
+       std::chars_format::fixed, 0});
   return columns;
 }
 
@@ -76,22 +77,41 @@ int logColumnNumber(const std::string& name) {
 }
 
 void writeLogCsv(const std::string& path, const std::vector<SessionTick>& log, const Eigen::Isometry3d& rMo,
-                 size_t stride) {
-  std::ofstream out(path);
+                 size_t stride, const std::vector<std::string>& only) {
+  const std::vector<LogColumn>& all = logColumns();
+  std::vector<const LogColumn*> columns;
+  for (const LogColumn& column : all) {
+    if (only.empty() || std::find(only.begin(), only.end(), column.name) != only.end())
+      columns.push_back(&column);
+  }
+  for (const std::string& name : only) logColumnNumber(name);  // a misspelt name is a bug
+  std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot write the log");
-  const std::vector<LogColumn>& columns = logColumns();
-  for (size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name;
-  out << "\n";
+  std::string text;
+  for (size_t c = 0; c < columns.size(); ++c) text += (c ? "," : "") + columns[c]->name;
+  text += "\n";
   const Eigen::Isometry3d oMr = rMo.inverse();
+  // Rows into one buffer, written in blocks: the formatting is most of a
+  // log's cost, and std::to_chars is several times faster than printf.
+  constexpr size_t kBlock = 1 << 20;
+  text.reserve(kBlock + 4096);
   char buffer[64];
   for (size_t row = 0; row < log.size(); row += stride) {
     for (size_t c = 0; c < columns.size(); ++c) {
-      if (c) out << ",";
-      std::snprintf(buffer, sizeof buffer, columns[c].format, columns[c].value(log[row], oMr));
-      out << buffer;
+      if (c) text += ',';
+      const LogColumn& column = *columns[c];
+      const std::to_chars_result r = std::to_chars(
+          buffer, buffer + sizeof buffer, column.value(log[row], oMr), column.format, column.precision);
+      text.append(buffer, r.ptr);
     }
-    out << "\n";
+    text += '\n';
+    if (text.size() >= kBlock) {
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+      text.clear();
+    }
   }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out.flush()) throw std::runtime_error(path + ": cannot write the log");
 }
 
 }  // namespace baxter

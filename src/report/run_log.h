@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <charconv>
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,12 +13,13 @@
 namespace baxter {
 
 // One column of the log: its name in the header, its value in a tick (oMr:
-// the robot base in the believed sheet frame), and the printf format of
-// the value.
+// the robot base in the believed sheet frame), and how the value is
+// written (std::to_chars, the same text as printf's %.6g, %.4f, %.0f).
 struct LogColumn {
   std::string name;
   std::function<double(const SessionTick& tick, const Eigen::Isometry3d& oMr)> value;
-  const char* format = "%.6g";
+  std::chars_format format = std::chars_format::general;
+  int precision = 6;
 };
 
 // The columns of log.csv, in order.
@@ -27,9 +29,10 @@ const std::vector<LogColumn>& logColumns();
 // std::logic_error naming a column the log does not have.
 int logColumnNumber(const std::string& name);
 
-// Writes every stride-th tick of the log as CSV, the sheet at rMo; throws
-// naming the file that cannot be written.
+// Writes every stride-th tick of the log as CSV, the sheet at rMo, with
+// every column or only the named ones (in the log's order); throws naming
+// the file that cannot be written.
 void writeLogCsv(const std::string& path, const std::vector<SessionTick>& log, const Eigen::Isometry3d& rMo,
-                 size_t stride = 1);
+                 size_t stride = 1, const std::vector<std::string>& only = {});
 
 }  // namespace baxter
