@@ -2,10 +2,13 @@
 // folder replaces only what this project made, child programs never go
 // through a shell, and a metric that cannot be measured fails its bound.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <future>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -249,6 +252,50 @@ TEST_F(ReliabilityTest, ChildExitStatusesAndSignalsAreReported) {
   EXPECT_TRUE(ran.succeeded()) << ran.describe();
   EXPECT_EQ(read(root_ / "out" / "default" / "relative.txt"),
             fs::canonical(root_ / "out" / "default").string() + "\n");
+}
+
+// A command run in a forked copy of this process: its status, its files
+// and folder as an exec'ed child's, an exception as exit 1 with the message
+// on its standard error, the parent untouched; and exec when this process
+// has another thread.
+TEST_F(ReliabilityTest, ACommandRunsInAForkedCopyWithTheChildsFilesAndStatus) {
+  ASSERT_TRUE(canRunInForkedCopy()) << "the test process must have a single thread here";
+  int touched = 0;
+  ChildSpec spec;
+  spec.argv = {"false"};  // what would run if the copy could not be forked
+  spec.working_dir = root_.string();
+  spec.stdout_path = (root_ / "copy.txt").string();
+  spec.in_process = [&touched] {
+    touched = 1;
+    std::cout << (isForkedCopy() ? "forked " : "exec'ed ") << fs::current_path().string() << std::flush;
+    return 7;
+  };
+  const ChildExit exit = runChild(spec);
+  EXPECT_TRUE(exit.started);
+  EXPECT_EQ(exit.exit_code, 7);
+  EXPECT_EQ(touched, 0);  // the copy's memory is its own
+  EXPECT_FALSE(isForkedCopy());
+  EXPECT_EQ(read(root_ / "copy.txt"), "forked " + fs::canonical(root_).string());
+
+  ChildSpec throws;
+  throws.argv = {"/some/where/baxter-draw"};
+  throws.stderr_path = (root_ / "copy_error.txt").string();
+  throws.in_process = []() -> int { throw std::runtime_error("no such scenario"); };
+  const ChildExit failed = runChild(throws);
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_EQ(read(root_ / "copy_error.txt"), "baxter-draw: no such scenario\n");
+
+  // Another thread: argv is exec'ed instead.
+  std::promise<void> done;
+  std::thread other([future = done.get_future()]() mutable { future.wait(); });
+  EXPECT_FALSE(canRunInForkedCopy());
+  ChildSpec threaded;
+  threaded.argv = {"true"};
+  threaded.in_process = [] { return 3; };
+  const ChildExit exec_ed = runChild(threaded);
+  done.set_value();
+  other.join();
+  EXPECT_TRUE(exec_ed.succeeded()) << exec_ed.describe();
 }
 
 TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {

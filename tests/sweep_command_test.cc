@@ -50,7 +50,9 @@ nlohmann::json drawingFigures(const nlohmann::json& metrics) {
   nlohmann::json figures = nlohmann::json::object();
   for (auto it = metrics.begin(); it != metrics.end(); ++it) {
     const std::string& key = it.key();
-    if (!it->is_number() || key.find("wall") != std::string::npos || key == "real_time_factor") continue;
+    const bool computer_time = key.find("wall") != std::string::npos || key == "real_time_factor" ||
+                               key.find("_us") != std::string::npos;
+    if (!it->is_number() || computer_time) continue;
     figures[key] = *it;
   }
   return figures;
@@ -99,6 +101,11 @@ TEST_F(SweepCommandTest, LocalRunsAreRecordedAndEachReproducesAlone) {
     EXPECT_GT(r.metrics.value("truth_coverage", 0.0), 0.9);
     EXPECT_FALSE(r.host.empty());
     EXPECT_GT(r.wall_time_s, 0.0);
+    // Each run in a forked copy of the sweep's process, which has its
+    // libraries loaded already.
+    const std::string task_log =
+        readTextFile(sweepRunFolder(out.string(), r.index) + "/task.log", "task log");
+    EXPECT_NE(task_log.find("in a forked copy of the sweep's process"), std::string::npos) << task_log;
   }
   EXPECT_TRUE(fs::exists(out / "results.sqlite"));
   EXPECT_TRUE(fs::exists(out / "sweep.html"));

@@ -62,6 +62,7 @@ void runCompareJobs(std::vector<CompareJob>& queue, int jobs, const char* what,
       CompareJob& job = queue[next++];
       ChildSpec spec;
       spec.argv = job.argv;
+      spec.in_process = job.in_process;
       spec.stderr_path = job.log;
       spec.stdout_path = "/dev/null";
       spec.own_process_group = true;  // a stop reaches each run once, from here

@@ -1,5 +1,6 @@
-// compare's and a sweep's runs: each its own process, a few at a time,
-// stop requests passed on to each once.
+// compare's and a sweep's runs: each its own process (a forked copy of this
+// one where it can be), a few at a time, stop requests passed on to each
+// once.
 #pragma once
 
 #include <sys/types.h>
@@ -20,6 +21,9 @@ struct CompareJob {
   std::string relative;  // its folder within the sweep's (runs/NNNNNN)
   std::string out;       // its result folder
   std::vector<std::string> argv;
+  // The same run in a forked copy of this process when it can be
+  // (ChildSpec::in_process); argv otherwise.
+  std::function<int()> in_process;
   std::string log;  // its standard error; standard output is discarded
   pid_t pid = -1;
   ChildExit exit;

@@ -364,6 +364,7 @@ std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::s
     job.seed = static_cast<int>(run.seed);
     job.relative = fs::relative(sweepRunFolder(dir.string(), index), dir).string();
     job.argv = taskArgv(program, dir, index);
+    job.in_process = [dir, index] { return runSweepTask(dir.string(), index); };
     job.log = sweepRunFolder(dir.string(), index) + "/task.log";
     job.out = sweepRunFolder(dir.string(), index) + "/out";
     queue.push_back(job);
@@ -497,7 +498,8 @@ int runSweepTask(const std::string& sweep_dir, int index) {
   writeSweepRunResult(dir.string(), result);
   std::cerr << "run " << index << ": " << result.status
             << (result.message.empty() ? "" : " (" + result.message + ")") << ", " << result.wall_time_s
-            << " s on " << result.host << "\n";
+            << " s on " << result.host << (isForkedCopy() ? " (in a forked copy of the sweep's process)" : "")
+            << "\n";
   if (interruptRequested()) return interruptExitStatus(interruptSignal());
   return 0;
 }

@@ -34,8 +34,9 @@ struct SweepOptions {
 // (files already holding the same text are left alone).
 void writeSweepPlanFiles(const SweepPlan& plan, const std::string& sweep_dir);
 
-// Runs the runs wanted (indices) as `program sweep-task DIR INDEX`
-// processes, at most jobs at once, with a progress line labelled what as
+// Runs the runs wanted (indices) as `program sweep-task DIR INDEX` would,
+// each in a forked copy of this process (exec'ing that command when this
+// process has other threads), at most jobs at once, with a progress line labelled what as
 // each ends; a task that died without writing its result file gets one
 // saying so. Returns the jobs as they ended.
 std::vector<CompareJob> runSweepTasksLocally(const SweepPlan& plan, const std::string& sweep_dir,

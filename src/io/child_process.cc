@@ -7,7 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "io/interrupt.h"
@@ -39,7 +42,101 @@ bool programAvailable(const std::string& name) {
   return false;
 }
 
+namespace {
+
+bool forked_copy = false;
+
+// The child's side of startChild up to exec (or the function): its signal
+// mask, process group, files, folder and standard input. Only
+// async-signal-safe calls.
+void prepareChild(const ChildSpec& spec, pid_t parent) {
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  sigprocmask(spec.handles_interrupts ? SIG_BLOCK : SIG_UNBLOCK, &stops, nullptr);
+  if (spec.own_process_group) {
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(126);  // the parent died before the line above
+  }
+  // The output files first: their paths, like working_dir's, are the
+  // caller's, relative to the caller's directory.
+  if (!spec.stdout_path.empty()) {
+    const int fd = open(spec.stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0) _exit(126);
+  }
+  if (spec.stderr_path == "=stdout") {
+    if (dup2(STDOUT_FILENO, STDERR_FILENO) < 0) _exit(126);
+  } else if (!spec.stderr_path.empty()) {
+    const int fd = open(spec.stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(126);
+  }
+  if (!spec.working_dir.empty() && chdir(spec.working_dir.c_str()) != 0) _exit(126);
+  const int null_in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+  if (null_in >= 0) dup2(null_in, STDIN_FILENO);
+}
+
+// The forked copy's run: this process's signal handlers stay (they are the
+// program's own), the stop signals blocked meanwhile are taken now.
+[[noreturn]] void runForkedCopy(const ChildSpec& spec, pid_t parent) {
+  forked_copy = true;
+  prepareChild(spec, parent);
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  sigprocmask(SIG_UNBLOCK, &stops, nullptr);
+  int status = 1;
+  try {
+    status = spec.in_process();
+  } catch (const std::exception& e) {
+    std::cerr << (spec.argv.empty() ? std::string("child")
+                                    : std::filesystem::path(spec.argv[0]).filename().string())
+              << ": " << e.what() << "\n";
+    if (interruptRequested()) status = interruptExitStatus(interruptSignal());
+  } catch (...) {
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  // Not exit(): the parent's atexit handlers and static destructors are
+  // the parent's.
+  _exit(status);
+}
+
+}  // namespace
+
+bool canRunInForkedCopy() {
+  std::error_code error;
+  int threads = 0;
+  for (auto it = std::filesystem::directory_iterator("/proc/self/task", error);
+       !error && it != std::filesystem::directory_iterator(); it.increment(error))
+    ++threads;
+  return !error && threads == 1;
+}
+
+bool isForkedCopy() { return forked_copy; }
+
 pid_t startChild(const ChildSpec& spec) {
+  if (spec.in_process && canRunInForkedCopy()) {
+    // What the copy writes must not be written twice.
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    sigset_t stops, old;
+    sigemptyset(&stops);
+    sigaddset(&stops, SIGINT);
+    sigaddset(&stops, SIGTERM);
+    // Blocked across the fork, so that a stop sent meanwhile reaches the
+    // copy once its set-up is done (and the parent as it was).
+    if (spec.handles_interrupts) pthread_sigmask(SIG_BLOCK, &stops, &old);
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid == 0) runForkedCopy(spec, parent);
+    if (spec.handles_interrupts) pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    return pid < 0 ? -1 : pid;
+  }
   if (spec.argv.empty() || !programAvailable(spec.argv[0])) return -1;
   std::vector<char*> argv;
   for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
@@ -58,31 +155,7 @@ pid_t startChild(const ChildSpec& spec) {
     // Only async-signal-safe calls from here on.
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
-    sigset_t stops;
-    sigemptyset(&stops);
-    sigaddset(&stops, SIGINT);
-    sigaddset(&stops, SIGTERM);
-    sigprocmask(spec.handles_interrupts ? SIG_BLOCK : SIG_UNBLOCK, &stops, nullptr);
-    if (spec.own_process_group) {
-      setpgid(0, 0);
-      prctl(PR_SET_PDEATHSIG, SIGTERM);
-      if (getppid() != parent) _exit(126);  // the parent died before the line above
-    }
-    // The output files first: their paths, like working_dir's, are the
-    // caller's, relative to the caller's directory.
-    if (!spec.stdout_path.empty()) {
-      const int fd = open(spec.stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-      if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0) _exit(126);
-    }
-    if (spec.stderr_path == "=stdout") {
-      if (dup2(STDOUT_FILENO, STDERR_FILENO) < 0) _exit(126);
-    } else if (!spec.stderr_path.empty()) {
-      const int fd = open(spec.stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-      if (fd < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(126);
-    }
-    if (!spec.working_dir.empty() && chdir(spec.working_dir.c_str()) != 0) _exit(126);
-    const int null_in = open("/dev/null", O_RDONLY | O_CLOEXEC);
-    if (null_in >= 0) dup2(null_in, STDIN_FILENO);
+    prepareChild(spec, parent);
     execvp(argv[0], argv.data());
     const int error = errno;
     ssize_t ignored = write(status_pipe[1], &error, sizeof error);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <sys/types.h>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,22 @@ struct ChildSpec {
   // blocked across exec until its installInterruptHandlers() unblocks them,
   // so that a stop sent while it is still loading is not lost.
   bool handles_interrupts = false;
+  // One of this program's own commands run in a forked copy of this
+  // process instead of exec'ing argv: the libraries are loaded and the
+  // models read already, so a sweep's run pays nothing to start. The copy
+  // runs this, then exits with what it returns (1 for an exception it let
+  // through), with the same files, folder and process group as an exec'ed
+  // child. Only while this process has a single thread (a copy of a process
+  // with others may hold their locks, and OpenMP's and OpenCV's pools would
+  // be gone); otherwise argv is exec'ed as usual, which must run the same.
+  std::function<int()> in_process;
 };
+
+// Whether startChild would run spec.in_process in a forked copy now.
+bool canRunInForkedCopy();
+
+// Whether this process is such a forked copy (for its messages).
+bool isForkedCopy();
 
 // Starts a child; returns its process id, or -1 when it could not be
 // started (the program missing). Never runs a shell.
