@@ -51,7 +51,9 @@ namespace {
 #ifdef BAXTER_HAVE_MUJOCO
 class TwinBackend : public OpenedBackend {
  public:
-  explicit TwinBackend(const TwinConfig& config) : twin_(config) {}
+  TwinBackend(const TwinConfig& config, std::vector<double>* motor_torques) : twin_(config) {
+    twin_.recordMotorTorques(motor_torques);
+  }
   RobotBackend& robot() override { return twin_; }
   const RobotModel& model() const override { return twin_.scene().robot(); }
   const JointPoses& poses() const override { return twin_.scene().poses(); }
@@ -115,7 +117,7 @@ std::unique_ptr<OpenedBackend> openBackend(const std::string& name, const Backen
   const std::string what = "--backend " + name;
   if (name == "sim") {
 #ifdef BAXTER_HAVE_MUJOCO
-    return std::make_unique<TwinBackend>(options.twin);
+    return std::make_unique<TwinBackend>(options.twin, options.motor_torques);
 #else
     notBuilt(name, what);
 #endif

@@ -34,6 +34,9 @@ struct BackendOptions {
   std::string motion_plan;  // ros: what the robot will do, for the confirmation
   std::string bag_path;     // ros: where to record every message (empty: no bag)
   bool quiet = false;       // no lines about the connection
+  // sim, for the benchmark: every physics step's motor torques are appended
+  // here, so that the drawing's own physics can be replayed raw.
+  std::vector<double>* motor_torques = nullptr;
 };
 
 // An opened backend: the robot, its model and poses, and what only some

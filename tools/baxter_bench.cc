@@ -9,13 +9,18 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include <sys/resource.h>
 #include <unistd.h>
 #include <filesystem>
 #include "backends.h"
 #include "draw_run.h"
+#include "io/child_process.h"
 #include "model/model_files.h"
+#include "mujoco_model.h"
 #include "mujoco_twin.h"
+#include "pen_friction.h"
 #include "planning/stroke_extraction.h"
+#include "scenario/scenario.h"
 #include "sweep_bench.h"
 #include "twin_scene.h"
 #include "vision/dot_tracker.h"
@@ -28,6 +33,17 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Processor seconds of this process (every thread) and of the children it
+// has waited for (gnuplot).
+double cpuSeconds() {
+  rusage self{}, children{};
+  getrusage(RUSAGE_SELF, &self);
+  getrusage(RUSAGE_CHILDREN, &children);
+  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(self.ru_utime) + seconds(self.ru_stime) + seconds(children.ru_utime) +
+         seconds(children.ru_stime);
 }
 
 // Real-time factor of stepping the full series elastic model, the arms held
@@ -164,6 +180,106 @@ TwinFigures measureTwin() {
   return {simulated / twin_seconds, twin_seconds / raw_seconds - 1.0, simulated, ink};
 }
 
+// A whole drawing session as `baxter-draw run` makes it, in this process:
+// from loading the scenario to the last byte of its results (plots and
+// report included), and the same drawing's physics replayed raw.
+struct SessionFigures {
+  double sim_seconds = 0;
+  double wall_seconds = 0, cpu_seconds = 0;  // the session
+  double physics_wall_seconds = 0, physics_cpu_seconds = 0;
+  double contact_fraction = 0;  // of the replayed physics steps, with the pen on the paper
+  double controller_update_us = 0;
+  nlohmann::json breakdown;
+};
+
+// mj_step over the recorded motor torques of a drawing, from the state the
+// twin of the same scenario starts in, with the pen's friction as the twin
+// steps it: the physics of the drawing and nothing else.
+void replayDrawingPhysics(const baxter::Scenario& scenario, const std::vector<double>& torques,
+                          SessionFigures& figures) {
+  using namespace baxter;
+  MujocoTwin twin{scenario.twin};
+  mjModel* m = twin.scene().model();
+  mjData* d = twin.scene().data();
+  const int pen = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
+  const bool friction_outside = !scenario.twin.pen_contact.solver_friction;
+  PenFriction friction(m, pen, scenario.twin.perturbations.pen_friction);
+  const size_t steps = torques.size() / static_cast<size_t>(m->nu);
+  size_t touching = 0;
+  const double cpu_start = cpuSeconds();
+  const auto start = Clock::now();
+  for (size_t i = 0; i < steps; ++i) {
+    std::copy(torques.begin() + static_cast<long>(i * m->nu),
+              torques.begin() + static_cast<long>((i + 1) * m->nu), d->ctrl);
+    if (friction_outside)
+      friction.step(m, d);
+    else
+      mj_step(m, d);
+    for (int c = 0; c < d->ncon; ++c) {
+      if (d->contact[c].geom1 == pen || d->contact[c].geom2 == pen) {
+        ++touching;
+        break;
+      }
+    }
+  }
+  figures.physics_wall_seconds = secondsSince(start);
+  figures.physics_cpu_seconds = cpuSeconds() - cpu_start;
+  figures.contact_fraction = steps ? static_cast<double>(touching) / steps : 0.0;
+}
+
+SessionFigures measureSession(const std::string& scenario_path) {
+  baxter::RunOptions run;
+  run.scenario_path = scenario_path;
+  run.out_dir = "/tmp/baxter-bench-session-" + std::to_string(getpid());
+  run.quiet = true;
+  std::vector<double> torques;
+  torques.reserve(60'000 * 3 * 19);  // a minute of robot time at 1 kHz, no growth while timed
+  run.motor_torques = &torques;
+  SessionFigures figures;
+  const double cpu_start = cpuSeconds();
+  const auto start = Clock::now();
+  const baxter::RunOutcome outcome = baxter::runScenario(run);
+  figures.wall_seconds = secondsSince(start);
+  figures.cpu_seconds = cpuSeconds() - cpu_start;
+  std::filesystem::remove_all(run.out_dir);
+  if (!outcome.metrics.value("passed", false))
+    throw std::runtime_error(scenario_path + ": the bench drawing did not pass (" +
+                             outcome.metrics.value("failure", std::string("?")) + ")");
+  figures.sim_seconds = outcome.metrics.value("sim_time_s", 0.0);
+  figures.controller_update_us = outcome.metrics.value("controller_update_us", 0.0);
+  figures.breakdown = outcome.metrics.value("wall_time_breakdown_s", nlohmann::json::object());
+  replayDrawingPhysics(baxter::loadScenario(scenario_path), torques, figures);
+  return figures;
+}
+
+// The thesis's matrix as the README runs it: the rectangle and the circle,
+// fast and slow, velocity and torque control, three runs each (24 drawings)
+// with two at a time, by the program itself (baxter-draw compare).
+double measureCompare24(const std::string& scenarios) {
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
+  const std::string out = "/tmp/baxter-bench-compare-" + std::to_string(getpid());
+  baxter::ChildSpec compare;
+  compare.argv = {(self.parent_path() / "baxter-draw").string(), "compare"};
+  for (const char* shape : {"rectangle", "circle"})
+    for (const char* speed : {"fast", "slow"})
+      for (const char* controller : {"velocity", "torque"})
+        compare.argv.push_back(scenarios + "/thesis/" + shape + "_" + speed + "_" + controller + ".yaml");
+  for (const char* word : {"--runs", "3", "--jobs", "2", "--out"}) compare.argv.push_back(word);
+  compare.argv.push_back(out);
+  compare.stdout_path = "/dev/null";
+  compare.stderr_path = out + ".log";
+  const auto start = Clock::now();
+  const baxter::ChildExit exit = baxter::runChild(compare);
+  const double wall = secondsSince(start);
+  // 0 every run passed, 2 a drawing missed its bounds (a fast drawing may):
+  // either way all 24 were drawn.
+  if (!exit.started || exit.signal != 0 || (exit.exit_code != 0 && exit.exit_code != 2))
+    throw std::runtime_error("baxter-draw compare failed (" + exit.describe() + ", see " + out + ".log)");
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(out + ".log");
+  return wall;
+}
+
 // A 640 x 480 line drawing, 3 px lines: a house with a door and a window,
 // a sun with rays, a tree, the ground, a wave and two crossing ellipses.
 cv::Mat benchmarkLineDrawing() {
@@ -288,6 +404,8 @@ int main(int argc, char** argv) {
   app.add_option("--sweep-runs", sweep_runs, "runs of the local sweep")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
+  bool with_compare = true;
+  app.add_flag("!--no-compare", with_compare, "leave out compare_24_wall_s (about a minute)");
   bool ros_echo = false;
   app.add_flag("--ros-echo", ros_echo, "(internal) the echo node of the ROS round trip")->group("");
   // Every refusal of the command line exits 1; --help 0.
@@ -311,37 +429,50 @@ int main(int argc, char** argv) {
       return 0;
     }
     nlohmann::json figures = measureStrokeExtraction(7);
+    const std::string scenarios = baxter::modelsDirectory() + "/../scenarios";
+    {
+      // The default drawing, whole, in this process; the median of three by
+      // session_rtf, its figures all from that one run.
+      std::vector<SessionFigures> runs;
+      for (int i = 0; i < 3; ++i) runs.push_back(measureSession(scenarios + "/default.yaml"));
+      std::sort(runs.begin(), runs.end(), [](const SessionFigures& a, const SessionFigures& b) {
+        return a.sim_seconds / a.wall_seconds < b.sim_seconds / b.wall_seconds;
+      });
+      const SessionFigures& f = runs[1];
+      figures["session_rtf"] = f.sim_seconds / f.wall_seconds;
+      figures["session_wall_s"] = f.wall_seconds;
+      figures["session_cpu_s"] = f.cpu_seconds;
+      figures["session_sim_seconds"] = f.sim_seconds;
+      figures["session_wall_breakdown_s"] = f.breakdown;
+      figures["drawing_physics_rtf"] = f.sim_seconds / f.physics_wall_seconds;
+      figures["drawing_physics_cpu_s"] = f.physics_cpu_seconds;
+      figures["drawing_contact_fraction"] = f.contact_fraction;
+      figures["session_overhead"] = f.cpu_seconds / f.physics_cpu_seconds - 1.0;
+    }
+    // The slowest controller, inside a whole session.
+    figures["controller_update_us"] =
+        measureSession(scenarios + "/thesis/smiley_impedance.yaml").controller_update_us;
     baxter::TwinScene scene;
     figures["mujoco_version"] = baxter::mujocoVersion();
     figures["timestep_s"] = scene.model()->opt.timestep;
     figures["mj_step_rtf"] = measureStepRealTimeFactor(scene, seconds);
     figures["render_ms_640x400"] = measureRenderMilliseconds(scene, frames);
-    // The median of three runs of the twin.
+    // The robot backend alone (the median of three runs).
     std::vector<TwinFigures> runs;
     for (int i = 0; i < 3; ++i) runs.push_back(measureTwin());
     std::sort(runs.begin(), runs.end(), [](const TwinFigures& a, const TwinFigures& b) {
       return a.real_time_factor < b.real_time_factor;
     });
-    figures["twin_rtf"] = runs[1].real_time_factor;
-    figures["twin_overhead"] = runs[1].overhead;
-    figures["twin_sim_seconds"] = runs[1].simulated_seconds;
-    figures["twin_ink_fraction"] = runs[1].ink_fraction;
+    figures["backend_rtf"] = runs[1].real_time_factor;
+    figures["backend_overhead"] = runs[1].overhead;
+    figures["backend_sim_seconds"] = runs[1].simulated_seconds;
+    figures["backend_ink_fraction"] = runs[1].ink_fraction;
     {
       baxter::MujocoTwin twin{baxter::TwinConfig{}};
       figures["vision_frame_ms"] = measureVisionFrameMilliseconds(twin, 200);
       figures["sheet_estimate_ms"] = measureSheetEstimateMilliseconds(twin);
     }
-    {
-      // The default drawing from start to report, as `baxter-draw run` does it.
-      baxter::RunOptions run;
-      run.scenario_path = baxter::modelsDirectory() + "/../scenarios/default.yaml";
-      run.out_dir = "/tmp/baxter-bench-default-" + std::to_string(getpid());
-      run.quiet = true;
-      const auto start = Clock::now();
-      baxter::runScenario(run);
-      figures["smiley_wall_s"] = secondsSince(start);
-      std::filesystem::remove_all(run.out_dir);
-    }
+    if (with_compare) figures["compare_24_wall_s"] = measureCompare24(scenarios);
     {
       // Joint state out, joint command back, through ROS on loopback, at the
       // control rate (another process answers, as the robot would).

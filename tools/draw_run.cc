@@ -187,6 +187,7 @@ RunOutcome runScenario(const RunOptions& options) {
   backend_options.dry_run = options.dry_run;
   backend_options.yes = options.yes;
   backend_options.quiet = options.quiet;
+  backend_options.motor_torques = options.motor_torques;
   backend_options.motion_plan = "draw '" + scenario.name + "' with the right arm";
   if (options.backend == "ros") {
     const fs::path out(target);

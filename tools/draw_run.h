@@ -21,6 +21,8 @@ struct RunOptions {
   bool yes = false;        // the robot may move without asking
   bool dry_run = false;    // ROS: everything but sending commands
   std::string master_uri;  // ROS: instead of ROS_MASTER_URI
+  // sim, for the benchmark: every physics step's motor torques (BackendOptions).
+  std::vector<double>* motor_torques = nullptr;
 };
 
 // What a run gave, for the command's last line, its exit status and compare.

@@ -265,6 +265,8 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["landing_wait_s"] = result.landing_wait_s;
   m["landing_timeouts"] = result.landing_timeouts;
   m["sim_time_s"] = result.session_time_s;
+  m["controller_update_us"] = result.controller_update_us_mean;
+  m["controller_update_max_us"] = result.controller_update_us_max;
   m["wall_time_s"] = context.wall_time_s;
   m["real_time_factor"] = context.wall_time_s > 0 ? result.session_time_s / context.wall_time_s : 0.0;
   m["score"] = drawingScore(m);

@@ -425,6 +425,10 @@ std::vector<MetricInfo> buildTable() {
           .lower()
           .bound(),
       Row("sim_time_s", "s", "robot time of the whole session"),
+      Row("controller_update_us", "us",
+          "computer time of one update of the drawing controller while drawing, mean (steady clock; 0 in a "
+          "report rebuilt from a recording)"),
+      Row("controller_update_max_us", "us", "the slowest update of the drawing controller while drawing"),
       Row("wall_time_s", "s",
           "wall-clock time of the whole run, from the program's start to just before metrics.json, the last "
           "file, was written (report.html shows it as it was just before the page; rebuilt from a recording, "

@@ -1,5 +1,7 @@
 #include "session/drawing_session.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -310,6 +312,8 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     drawing = true;
     const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
     result.completed = true;
+    double update_us_total = 0.0;
+    size_t updates = 0;
     DwellHold settle;   // a rest above the paper, until the pen has caught up with it
     DwellHold landing;  // a stroke's first point, until the pen presses
     const double landing_force = config_.pen_force_band.set_by_controller ? config_.pen_force_band.min
@@ -336,7 +340,13 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
           result.landing_wait_s += period;
         }
       }
+      const auto update_start = std::chrono::steady_clock::now();
       controller.update(input, output);
+      const double update_us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - update_start).count();
+      update_us_total += update_us;
+      ++updates;
+      result.controller_update_us_max = std::max(result.controller_update_us_max, update_us);
       if (output.status != ControlStatus::kOk) {
         result.completed = false;
         std::ostringstream reason;
@@ -372,6 +382,7 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
       if (!hold_sample) ++i;
     }
     result.drawing_time_s = robot_.time() - drawing_start;
+    if (updates > 0) result.controller_update_us_mean = update_us_total / updates;
     drawing = false;
     controller.stop(robot_);
     if (!result.completed) penUpAndStop(rMo);

@@ -175,6 +175,10 @@ struct SessionResult {
   int settle_timeouts = 0;
   double landing_wait_s = 0.0;  // s held at the strokes' first points for the landing force
   int landing_timeouts = 0;     // landings that never reached it
+  // Computer time of one controller update while drawing (steady clock),
+  // mean and the slowest: the budget a control tick leaves on a robot.
+  double controller_update_us_mean = 0.0;
+  double controller_update_us_max = 0.0;
 };
 
 class DrawingSession {
