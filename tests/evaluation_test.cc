@@ -128,7 +128,7 @@ TEST(Evaluation, AScribbleOverTheSheetIsSpuriousInkWhateverMatchShapesSays) {
 TEST(Evaluation, EmptyDrawingsAreNotPerfect) {
   const FrontView view;
   const DrawingImage expected = pathImage(rectangle(0.3, 0.15), view);
-  DrawingImage nothing{cv::Mat::zeros(view.size(), CV_8UC1), cv::Mat::zeros(view.size(), CV_8UC1)};
+  DrawingImage nothing{cv::Mat::zeros(view.size(), CV_8UC1), cv::Mat::zeros(view.size(), CV_8UC1), cv::Mat()};
   const DrawingComparison c = compareDrawings(expected, nothing, view);
   EXPECT_EQ(c.coverage, 0.0);
   EXPECT_TRUE(std::isinf(c.chamfer_mm));

@@ -57,6 +57,7 @@ DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, i
                   cv::Scalar(0), cv::FILLED);
   }
   image.centre_line = centreLineOf(image.ink);
+  image.length_line = image.centre_line;
   return image;
 }
 
@@ -138,8 +139,8 @@ constexpr double kEvenStepPx = 0.980, kOddStepPx = 1.406, kCornerPx = 0.091;
 // pixels of a staircase (a path drawn with cv::line from short segments
 // has them) that would count two row-and-column steps for one diagonal;
 // a pixel taken out stands for no length.
-std::vector<float> pixelLengths(const cv::Mat& line) {
-  const cv::Mat minimal = cv::countNonZero(line) > 0 ? centreLineOf(line) : line;
+std::vector<float> pixelLengths(const cv::Mat& line, const cv::Mat& thinned = cv::Mat()) {
+  const cv::Mat minimal = !thinned.empty() ? thinned : cv::countNonZero(line) > 0 ? centreLineOf(line) : line;
   auto on = [&](int r, int c) {
     return r >= 0 && c >= 0 && r < minimal.rows && c < minimal.cols && minimal.at<uchar>(r, c);
   };
@@ -207,6 +208,12 @@ double centreLineLengthMm(const cv::Mat& centre_line, const FrontView& view) {
   return sum / view.px_per_mm;
 }
 
+double centreLineLengthMm(const DrawingImage& image, const FrontView& view) {
+  double sum = 0.0;
+  for (float length : pixelLengths(image.centre_line, image.length_line)) sum += length;
+  return sum / view.px_per_mm;
+}
+
 DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingImage& drawn,
                                   const FrontView& view, double tolerance_mm) {
   DrawingComparison result;
@@ -219,10 +226,10 @@ DrawingComparison compareDrawings(const DrawingImage& expected, const DrawingIma
       distancesTo(drawn.centre_line, expected.centre_line, view.px_per_mm);
   const std::vector<float> expected_to_drawn =
       distancesTo(expected.centre_line, drawn.centre_line, view.px_per_mm);
-  result.missing_length_mm =
-      lengthBeyond(pixelLengths(expected.centre_line), expected_to_drawn, tolerance_mm, view.px_per_mm);
-  result.extra_length_mm =
-      lengthBeyond(pixelLengths(drawn.centre_line), drawn_to_expected, tolerance_mm, view.px_per_mm);
+  result.missing_length_mm = lengthBeyond(pixelLengths(expected.centre_line, expected.length_line),
+                                          expected_to_drawn, tolerance_mm, view.px_per_mm);
+  result.extra_length_mm = lengthBeyond(pixelLengths(drawn.centre_line, drawn.length_line), drawn_to_expected,
+                                        tolerance_mm, view.px_per_mm);
   if (expected_to_drawn.empty() || drawn_to_expected.empty()) {
     // Nothing drawn, or nothing expected: no distances to speak of; all the
     // ink there is, is spurious.

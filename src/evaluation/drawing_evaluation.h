@@ -40,6 +40,11 @@ using SheetPolylines = std::vector<std::vector<Eigen::Vector2d>>;
 struct DrawingImage {
   cv::Mat ink;
   cv::Mat centre_line;
+  // The centre line with its staircase pixels thinned out, which its length
+  // is counted on: the centre line itself where it came from centreLineOf
+  // (thinning a thinned line changes nothing), the thinned drawn line of a
+  // path. Empty: thinned at each comparison.
+  cv::Mat length_line;
 };
 
 // The centre line of ink (255 on 0) by Guo-Hall thinning, one pixel wide:
@@ -54,6 +59,8 @@ cv::Mat centreLineOf(const cv::Mat& ink);
 // Staircase pixels (a row and a column step where one diagonal would do)
 // are thinned out first, as centreLineOf does.
 double centreLineLengthMm(const cv::Mat& centre_line, const FrontView& view);
+// The same of a drawing's centre line, thinned once already (length_line).
+double centreLineLengthMm(const DrawingImage& image, const FrontView& view);
 
 // The camera picture warped to the front view (grey), from the dot centres
 // in the picture (clockwise from the upper-left).

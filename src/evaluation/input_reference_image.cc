@@ -51,6 +51,7 @@ DrawingImage referenceImage(const InputReference& reference, const FrontView& vi
   // Ink where at least half of the interpolated neighbourhood is.
   cv::threshold(warped, image.ink, 127, 255, cv::THRESH_BINARY);
   image.centre_line = centreLineOf(image.ink);
+  image.length_line = image.centre_line;
   return image;
 }
 

@@ -178,9 +178,8 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);
   m["planned_coverage"] = planned.coverage;
   m["interrupted"] = result.interrupted_by != 0;
-  m["expected_length_mm"] = centreLineLengthMm(result.expected.centre_line, result.view);
-  if (!result.drawn.centre_line.empty())
-    m["ink_length_mm"] = centreLineLengthMm(result.drawn.centre_line, result.view);
+  m["expected_length_mm"] = centreLineLengthMm(result.expected, result.view);
+  if (!result.drawn.centre_line.empty()) m["ink_length_mm"] = centreLineLengthMm(result.drawn, result.view);
   m["missing_length_mm"] = drawn.missing_length_mm;
   m["extra_length_mm"] = drawn.extra_length_mm;
   const bool have_input = !result.input.ink.empty();
@@ -206,7 +205,7 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
     m["truth_p95_distance_mm"] = finiteOrNan(t.p95_distance_mm);
     m["truth_coverage"] = t.coverage;
     m["truth_spurious_ink"] = t.spurious_ink;
-    m["truth_ink_length_mm"] = centreLineLengthMm(result.truth.centre_line, result.truth_view);
+    m["truth_ink_length_mm"] = centreLineLengthMm(result.truth, result.truth_view);
     m["truth_missing_length_mm"] = t.missing_length_mm;
     m["truth_extra_length_mm"] = t.extra_length_mm;
     if (have_input) addInputComparison(m, "input_truth_", result.input_vs_truth);
