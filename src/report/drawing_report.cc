@@ -88,6 +88,46 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
     if (!caption.empty()) pictures.emplace_back(file, caption);
   };
   const bool drew = !result.log.empty();
+  // The plots first: gnuplot draws them in its own process while the
+  // pictures and the log are written here.
+  std::string plots_missing;
+  pid_t gnuplot_pid = -1;
+  if (drew) {
+    // The plots need no more points than they have pixels across.
+    writeLogCsv((partial / "plot_data.csv").string(), result.log, result.sheet.rMo,
+                std::max<size_t>(1, result.log.size() / 1500), plotColumns());
+    ForceBand band;
+    band.min = metrics["pen_force_band_n"][0].get<double>();
+    band.max = metrics["pen_force_band_n"][1].get<double>();
+    writeTextFileAtomically((partial / "plots.gp").string(), plotScript(band));
+  }
+  if (!drew) {
+    plots_missing = "nothing was drawn";
+  } else if (interruptRequested()) {
+    plots_missing = "the run was interrupted";
+  } else {
+    // An argument vector, never a shell: the folder's name is only data.
+    ChildSpec gnuplot;
+    gnuplot.argv = {"gnuplot", "plots.gp"};
+    gnuplot.working_dir = partial.string();
+    gnuplot.stdout_path = (partial / "gnuplot.log").string();
+    gnuplot.stderr_path = "=stdout";
+    gnuplot_pid = startChild(gnuplot);
+    if (gnuplot_pid < 0) plots_missing = "gnuplot was not found (Debian package gnuplot-nox)";
+  }
+  // Waited for before the report says whether the plots are there, and on
+  // any error meanwhile (no child is left behind).
+  struct PlotWait {
+    pid_t& pid;
+    std::string& missing;
+    void wait() {
+      if (pid < 0) return;
+      const ChildExit plotted = waitChild(pid);
+      pid = -1;
+      if (!plotted.succeeded()) missing = "gnuplot failed (" + plotted.describe() + ", see gnuplot.log)";
+    }
+    ~PlotWait() { wait(); }
+  } plot_wait{gnuplot_pid, plots_missing};
   picture("input.png", onPaper(result.input.ink), "Expected from the input");
   picture("expected.png", onPaper(result.expected.ink), "Expected (the planned strokes)");
   if (drew) picture("planned.png", onPaper(result.planned.ink), "Planned (measured pen tip)");
@@ -120,33 +160,7 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
     writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);
   writeTextFileAtomically((partial / "scenario.yaml").string(), context.effective_scenario);
   writeLogCsv((partial / "log.csv").string(), result.log, result.sheet.rMo);
-  std::string plots_missing;
-  if (drew) {
-    // The plots need no more points than they have pixels across.
-    writeLogCsv((partial / "plot_data.csv").string(), result.log, result.sheet.rMo,
-                std::max<size_t>(1, result.log.size() / 1500), plotColumns());
-    ForceBand band;
-    band.min = metrics["pen_force_band_n"][0].get<double>();
-    band.max = metrics["pen_force_band_n"][1].get<double>();
-    writeTextFileAtomically((partial / "plots.gp").string(), plotScript(band));
-  }
-  if (!drew) {
-    plots_missing = "nothing was drawn";
-  } else if (interruptRequested()) {
-    plots_missing = "the run was interrupted";
-  } else {
-    // An argument vector, never a shell: the folder's name is only data.
-    ChildSpec gnuplot;
-    gnuplot.argv = {"gnuplot", "plots.gp"};
-    gnuplot.working_dir = partial.string();
-    gnuplot.stdout_path = (partial / "gnuplot.log").string();
-    gnuplot.stderr_path = "=stdout";
-    const ChildExit plotted = runChild(gnuplot);
-    if (!plotted.started)
-      plots_missing = "gnuplot was not found (Debian package gnuplot-nox)";
-    else if (!plotted.succeeded())
-      plots_missing = "gnuplot failed (" + plotted.describe() + ", see gnuplot.log)";
-  }
+  plot_wait.wait();
   if (interruptRequested()) {  // while plotting, say
     metrics["interrupted"] = true;
     metrics["interrupt_signal"] = interruptSignal();
