@@ -188,6 +188,7 @@ struct SessionFigures {
   double wall_seconds = 0, cpu_seconds = 0;  // the session
   double physics_wall_seconds = 0, physics_cpu_seconds = 0;
   double contact_fraction = 0;  // of the replayed physics steps, with the pen on the paper
+  double solver_iterations = 0, constraints = 0;  // per replayed step, mean
   double controller_update_us = 0;
   nlohmann::json breakdown;
 };
@@ -205,7 +206,7 @@ void replayDrawingPhysics(const baxter::Scenario& scenario, const std::vector<do
   const bool friction_outside = !scenario.twin.pen_contact.solver_friction;
   PenFriction friction(m, pen, scenario.twin.perturbations.pen_friction);
   const size_t steps = torques.size() / static_cast<size_t>(m->nu);
-  size_t touching = 0;
+  size_t touching = 0, iterations = 0, constraints = 0;
   const double cpu_start = cpuSeconds();
   const auto start = Clock::now();
   for (size_t i = 0; i < steps; ++i) {
@@ -215,6 +216,8 @@ void replayDrawingPhysics(const baxter::Scenario& scenario, const std::vector<do
       friction.step(m, d);
     else
       mj_step(m, d);
+    iterations += static_cast<size_t>(d->solver_iter);
+    constraints += static_cast<size_t>(d->nefc);
     for (int c = 0; c < d->ncon; ++c) {
       if (d->contact[c].geom1 == pen || d->contact[c].geom2 == pen) {
         ++touching;
@@ -225,6 +228,8 @@ void replayDrawingPhysics(const baxter::Scenario& scenario, const std::vector<do
   figures.physics_wall_seconds = secondsSince(start);
   figures.physics_cpu_seconds = cpuSeconds() - cpu_start;
   figures.contact_fraction = steps ? static_cast<double>(touching) / steps : 0.0;
+  figures.solver_iterations = steps ? static_cast<double>(iterations) / steps : 0.0;
+  figures.constraints = steps ? static_cast<double>(constraints) / steps : 0.0;
 }
 
 SessionFigures measureSession(const std::string& scenario_path) {
@@ -248,6 +253,7 @@ SessionFigures measureSession(const std::string& scenario_path) {
   figures.sim_seconds = outcome.metrics.value("sim_time_s", 0.0);
   figures.controller_update_us = outcome.metrics.value("controller_update_us", 0.0);
   figures.breakdown = outcome.metrics.value("wall_time_breakdown_s", nlohmann::json::object());
+  figures.breakdown.erase("start");  // this process's, not the session's
   replayDrawingPhysics(baxter::loadScenario(scenario_path), torques, figures);
   return figures;
 }
@@ -447,6 +453,8 @@ int main(int argc, char** argv) {
       figures["drawing_physics_rtf"] = f.sim_seconds / f.physics_wall_seconds;
       figures["drawing_physics_cpu_s"] = f.physics_cpu_seconds;
       figures["drawing_contact_fraction"] = f.contact_fraction;
+      figures["drawing_solver_iterations"] = f.solver_iterations;
+      figures["drawing_constraints"] = f.constraints;
       figures["session_overhead"] = f.cpu_seconds / f.physics_cpu_seconds - 1.0;
     }
     // The slowest controller, inside a whole session.
