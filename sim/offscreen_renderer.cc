@@ -1,6 +1,7 @@
 #include "offscreen_renderer.h"
 
 #include <GL/osmesa.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
@@ -9,6 +10,117 @@
 #include <vector>
 
 namespace baxter {
+
+namespace {
+
+// A texture whose pixels change in rectangles. MuJoCo sends a texture whole
+// and has OpenGL build its mipmap levels again, which for the paper
+// (1680x1188) costs more than the rest of a frame. Here only the changed
+// rectangle of level 0 is sent, and each smaller level's rectangle that it
+// changes is computed on the CPU from the level above (makeLevel), from
+// copies of the levels kept here.
+struct RegionTexture {
+  int texture = -1;
+  bool mipmapped = false;
+  // Levels 1, 2, ... as OpenGL holds them (RGB, rows in model->tex_rgb's
+  // order); level 0 is model->tex_rgb itself.
+  std::vector<cv::Mat> levels;
+};
+
+bool isMipmapFilter(GLint filter) {
+  return filter == GL_NEAREST_MIPMAP_NEAREST || filter == GL_LINEAR_MIPMAP_NEAREST ||
+         filter == GL_NEAREST_MIPMAP_LINEAR || filter == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+// The pixel state this file changes, put back as MuJoCo left it.
+class PixelStoreGuard {
+ public:
+  PixelStoreGuard() {
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &binding_);
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack_alignment_);
+    glGetIntegerv(GL_UNPACK_ROW_LENGTH, &unpack_row_length_);
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  }
+  ~PixelStoreGuard() {
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(binding_));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, unpack_alignment_);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, unpack_row_length_);
+    glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment_);
+  }
+  PixelStoreGuard(const PixelStoreGuard&) = delete;
+  PixelStoreGuard& operator=(const PixelStoreGuard&) = delete;
+
+ private:
+  GLint binding_ = 0, unpack_alignment_ = 4, unpack_row_length_ = 0, pack_alignment_ = 4;
+};
+
+// Sends a rectangle of an RGB image (rows contiguous) to one level of the
+// bound texture.
+void sendRectangle(int level, const cv::Mat& image, const cv::Rect& rect) {
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, image.cols);
+  glTexSubImage2D(GL_TEXTURE_2D, level, rect.x, rect.y, rect.width, rect.height, GL_RGB, GL_UNSIGNED_BYTE,
+                  image.ptr(rect.y, rect.x));
+}
+
+// How a mipmap level is made from the level above: each texel is the
+// level above sampled bilinearly at the texel's centre. Where the level
+// above has twice the size, that is the 2x2 box filter; where it has an odd
+// size (the paper's level 2 is 420x297, level 3 210x148), the samples drift
+// across it as they do when the renderer here (Mesa's llvmpipe) builds its
+// levels by drawing the level above scaled down with linear filtering. The
+// texels agree with OpenGL's own within one level (its rounding); a box
+// filter that drops an odd last row would leave texels 30 levels and more
+// off on a noisy picture.
+struct Taps {
+  int first;      // the first source texel, the second is first + 1
+  double weight;  // of the second
+};
+
+Taps taps(int texel, int source_size, int size) {
+  const double at = (texel + 0.5) * source_size / size - 0.5;
+  const int first = static_cast<int>(std::floor(at));
+  return {first, at - first};
+}
+
+// The rectangle of a level (size) whose texels read the rectangle changed
+// in the level above (source_size): a texel reads the two source texels
+// about (texel + 0.5) * source_size / size - 0.5, so a texel more each way
+// than the scaled rectangle covers it, whatever the rounding.
+cv::Rect nextLevelRectangle(const cv::Rect& changed, const cv::Size& source_size, const cv::Size& size) {
+  const double rx = static_cast<double>(source_size.width) / size.width;
+  const double ry = static_cast<double>(source_size.height) / size.height;
+  const int x0 = std::max(0, static_cast<int>(std::floor(changed.x / rx)) - 1);
+  const int y0 = std::max(0, static_cast<int>(std::floor(changed.y / ry)) - 1);
+  const int x1 = std::min(size.width, static_cast<int>(std::ceil((changed.x + changed.width) / rx)) + 1);
+  const int y1 = std::min(size.height, static_cast<int>(std::ceil((changed.y + changed.height) / ry)) + 1);
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// The texels of rect of level made again from the level above (source),
+// rounded to the nearest value; source texels beyond the edge are the edge's.
+void makeLevel(const cv::Mat& source, cv::Mat& level, const cv::Rect& rect) {
+  auto clamped = [](int i, int size) { return std::min(std::max(i, 0), size - 1); };
+  for (int y = rect.y; y < rect.y + rect.height; ++y) {
+    const Taps ty = taps(y, source.rows, level.rows);
+    const unsigned char* a = source.ptr(clamped(ty.first, source.rows));
+    const unsigned char* b = source.ptr(clamped(ty.first + 1, source.rows));
+    unsigned char* out = level.ptr(y);
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      const Taps tx = taps(x, source.cols, level.cols);
+      const int left = 3 * clamped(tx.first, source.cols), right = 3 * clamped(tx.first + 1, source.cols);
+      for (int k = 0; k < 3; ++k) {
+        const double top = a[left + k] + tx.weight * (a[right + k] - a[left + k]);
+        const double bottom = b[left + k] + tx.weight * (b[right + k] - b[left + k]);
+        out[3 * x + k] = static_cast<unsigned char>(std::lround(top + ty.weight * (bottom - top)));
+      }
+    }
+  }
+}
+
+}  // namespace
 
 struct OffscreenRenderer::Impl {
   OSMesaContext gl = nullptr;
@@ -25,7 +137,61 @@ struct OffscreenRenderer::Impl {
   const mjModel* model = nullptr;
   CameraIntrinsics intrinsics;
   int render_height = 0;
-  std::vector<int> uploads;  // textures to send before drawing
+  // What to send before drawing: a texture whole, or a rectangle of a
+  // region texture.
+  struct Upload {
+    int texture;
+    bool whole;
+    cv::Rect region;
+  };
+  std::vector<Upload> uploads;
+  std::vector<RegionTexture> region_textures;
+
+  RegionTexture* regionTexture(int texture) {
+    for (RegionTexture& t : region_textures)
+      if (t.texture == texture) return &t;
+    return nullptr;
+  }
+  // After the texture was sent whole: what MuJoCo set (a mipmap filter or
+  // not) and OpenGL's levels, read back, so that the rectangles sent later
+  // agree with the pixels around them.
+  void readLevels(RegionTexture& t) {
+    const PixelStoreGuard guard;
+    glBindTexture(GL_TEXTURE_2D, context.texture[t.texture]);
+    GLint min_filter = 0, max_level = 0;
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &min_filter);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &max_level);
+    t.mipmapped = isMipmapFilter(min_filter);
+    t.levels.clear();
+    for (int level = 1; t.mipmapped && level <= max_level; ++level) {
+      GLint width = 0, height = 0;
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &width);
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &height);
+      if (width <= 0 || height <= 0) break;
+      t.levels.emplace_back(height, width, CV_8UC3);
+      glGetTexImage(GL_TEXTURE_2D, level, GL_RGB, GL_UNSIGNED_BYTE, t.levels.back().data);
+    }
+  }
+  // Sends one rectangle of level 0 (from model->tex_rgb) and the rectangles
+  // of the smaller levels it changes.
+  void sendRegion(const mjModel* m, RegionTexture& t, cv::Rect region) {
+    const int width = m->tex_width[t.texture], height = m->tex_height[t.texture];
+    region &= cv::Rect(0, 0, width, height);
+    if (region.empty()) return;
+    const cv::Mat level0(height, width, CV_8UC3, m->tex_rgb + m->tex_adr[t.texture]);
+    const PixelStoreGuard guard;
+    glBindTexture(GL_TEXTURE_2D, context.texture[t.texture]);
+    sendRectangle(0, level0, region);
+    const cv::Mat* above = &level0;
+    for (size_t k = 0; k < t.levels.size(); ++k) {
+      cv::Mat& level = t.levels[k];
+      region = nextLevelRectangle(region, above->size(), level.size());
+      if (region.empty()) break;
+      makeLevel(*above, level, region);
+      sendRectangle(static_cast<int>(k) + 1, level, region);
+      above = &level;
+    }
+  }
 
   void makeCurrent() {
     if (!OSMesaMakeCurrent(gl, window.data(), GL_UNSIGNED_BYTE, window_width, window_height)) {
@@ -36,7 +202,8 @@ struct OffscreenRenderer::Impl {
   void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(std::make_unique<Impl>()) {
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, const std::vector<int>& region_textures)
+    : impl_(std::make_unique<Impl>()) {
   // llvmpipe renders with one thread per core when told how many there are.
   setenv("LP_NUM_THREADS", "2", 0);
   impl_->gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
@@ -55,6 +222,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(std::make_uni
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
     throw std::runtime_error("MuJoCo: the offscreen framebuffer is not available");
   }
+  for (int texture : region_textures) {
+    if (texture < 0 || texture >= model->ntex || model->tex_type[texture] != mjTEXTURE_2D) continue;
+    impl_->region_textures.push_back({texture, false, {}});
+    impl_->readLevels(impl_->region_textures.back());
+  }
   impl_->release();
 }
 
@@ -70,9 +242,32 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::uploadTexture(const mjModel* model, int texture_id) {
   impl_->model = model;
-  for (int id : impl_->uploads)
-    if (id == texture_id) return;
-  impl_->uploads.push_back(texture_id);
+  for (Impl::Upload& upload : impl_->uploads) {
+    if (upload.texture == texture_id) {
+      upload.whole = true;
+      return;
+    }
+  }
+  impl_->uploads.push_back({texture_id, true, {}});
+}
+
+void OffscreenRenderer::uploadTextureRegion(const mjModel* model, int texture_id, const cv::Rect& region) {
+  // All of it changed: OpenGL's own mipmaps, as for the first upload.
+  const bool all = texture_id >= 0 && texture_id < model->ntex &&
+                   (region & cv::Rect(0, 0, model->tex_width[texture_id], model->tex_height[texture_id])) ==
+                       cv::Rect(0, 0, model->tex_width[texture_id], model->tex_height[texture_id]);
+  if (all || !impl_->regionTexture(texture_id)) {
+    uploadTexture(model, texture_id);
+    return;
+  }
+  impl_->model = model;
+  for (Impl::Upload& upload : impl_->uploads) {
+    if (upload.texture == texture_id) {
+      upload.region = upload.region.empty() ? region : (upload.region | region);
+      return;
+    }
+  }
+  impl_->uploads.push_back({texture_id, false, region});
 }
 
 void OffscreenRenderer::renderCamera(const mjModel* model, mjData* data, int camera_id,
@@ -120,7 +315,15 @@ void OffscreenRenderer::drawPrepared(cv::Mat& bgr) {
   Impl& r = *impl_;
   if (!r.model) throw std::runtime_error("OffscreenRenderer: nothing prepared to draw");
   r.makeCurrent();
-  for (int texture : r.uploads) mjr_uploadTexture(r.model, &r.context, texture);
+  for (const Impl::Upload& upload : r.uploads) {
+    RegionTexture* region_texture = r.regionTexture(upload.texture);
+    if (upload.whole || !region_texture) {
+      mjr_uploadTexture(r.model, &r.context, upload.texture);
+      if (region_texture) r.readLevels(*region_texture);
+    } else {
+      r.sendRegion(r.model, *region_texture, upload.region);
+    }
+  }
   r.uploads.clear();
   const int width = r.intrinsics.width;
   const int render_height = r.render_height;

@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "model/pinhole_camera.h"
 
@@ -14,7 +15,10 @@ namespace baxter {
 // only when a frame is wanted: a frame costs milliseconds.
 class OffscreenRenderer {
  public:
-  explicit OffscreenRenderer(const mjModel* model);
+  // region_textures: the 2D textures whose pixels will change in rectangles
+  // (uploadTextureRegion), such as the paper the pen inks. Every texture is
+  // sent whole here, from model->tex_rgb.
+  explicit OffscreenRenderer(const mjModel* model, const std::vector<int>& region_textures = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -35,6 +39,11 @@ class OffscreenRenderer {
   // The pixels of a texture changed in model->tex_rgb: sent to the renderer
   // before the next drawing (model->tex_rgb must not change until then).
   void uploadTexture(const mjModel* model, int texture_id);
+  // The same for a rectangle of one of the region textures, in the pixels of
+  // model->tex_rgb (row 0 its first row): only the rectangle is sent, and
+  // the rectangles it changes in the smaller mipmap levels. Another texture
+  // is sent whole.
+  void uploadTextureRegion(const mjModel* model, int texture_id, const cv::Rect& region);
 
  private:
   struct Impl;

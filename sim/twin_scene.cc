@@ -84,6 +84,7 @@ cv::Point2d TwinScene::paperPixel(const Eigen::Vector2d& sheet_point) const {
 void TwinScene::paintPaper() {
   if (mj_name2id(model_.get(), mjOBJ_TEXTURE, kPaperTextureName) < 0) return;  // no sheet in the scene
   const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
+  paper_texture_ = texture;
   paper_.create(model_->tex_height[texture], model_->tex_width[texture], CV_8UC3);
   paper_.setTo(cv::Scalar(255, 255, 255));
   const SheetConfig& sheet = options_.mjcf.scene.sheet;
@@ -103,28 +104,44 @@ void TwinScene::paperChanged(const cv::Rect& region) {
   paper_dirty_ = paper_dirty_.empty() ? changed : (paper_dirty_ | changed);
 }
 
-OffscreenRenderer& TwinScene::renderer() {
-  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get());
-  if (!paper_dirty_.empty() && !paper_.empty()) {
-    // MuJoCo lays a 2D texture on a box face in OpenGL's way, texture row 0
-    // along the face's +y edge: the rows go in reversed. The render test
-    // (camera_render.PaperTexturePixelsLandOnTheirSheetPoints) holds this.
-    // Only the changed rows and columns are converted.
-    const int texture = mujocoId(model_.get(), mjOBJ_TEXTURE, kPaperTextureName);
-    const cv::Rect& d = paper_dirty_;
-    cv::Mat rgb;
-    cv::cvtColor(paper_(d), rgb, cv::COLOR_BGR2RGB);
-    const int width = model_->tex_width[texture];
-    const int height = model_->tex_height[texture];
-    unsigned char* base = model_->tex_rgb + model_->tex_adr[texture];
-    for (int row = 0; row < d.height; ++row) {
-      const int texture_row = height - 1 - (d.y + row);
-      std::memcpy(base + (static_cast<size_t>(texture_row) * width + d.x) * 3, rgb.ptr(row),
-                  static_cast<size_t>(d.width) * 3);
-    }
-    renderer_->uploadTexture(model_.get(), texture);
-    paper_dirty_ = cv::Rect();
+cv::Rect TwinScene::copyPaperToModel() {
+  if (paper_dirty_.empty() || paper_.empty()) return {};
+  // MuJoCo lays a 2D texture on a box face in OpenGL's way, texture row 0
+  // along the face's +y edge: the rows go in reversed. The render test
+  // (camera_render.PaperTexturePixelsLandOnTheirSheetPoints) holds this.
+  // Only the changed rows and columns are converted.
+  const cv::Rect& d = paper_dirty_;
+  cv::Mat rgb;
+  cv::cvtColor(paper_(d), rgb, cv::COLOR_BGR2RGB);
+  const int width = model_->tex_width[paper_texture_];
+  const int height = model_->tex_height[paper_texture_];
+  unsigned char* base = model_->tex_rgb + model_->tex_adr[paper_texture_];
+  for (int row = 0; row < d.height; ++row) {
+    const int texture_row = height - 1 - (d.y + row);
+    std::memcpy(base + (static_cast<size_t>(texture_row) * width + d.x) * 3, rgb.ptr(row),
+                static_cast<size_t>(d.width) * 3);
   }
+  const cv::Rect in_texture(d.x, height - (d.y + d.height), d.width, d.height);
+  paper_dirty_ = cv::Rect();
+  return in_texture;
+}
+
+namespace {
+
+std::vector<int> regionTextures(int paper_texture) {
+  if (paper_texture < 0) return {};
+  return {paper_texture};
+}
+
+}  // namespace
+
+OffscreenRenderer& TwinScene::renderer() {
+  if (!renderer_) {
+    copyPaperToModel();  // the new context takes every texture from the model
+    renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), regionTextures(paper_texture_));
+  }
+  const cv::Rect changed = copyPaperToModel();
+  if (!changed.empty()) renderer_->uploadTextureRegion(model_.get(), paper_texture_, changed);
   return *renderer_;
 }
 

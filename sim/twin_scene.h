@@ -88,6 +88,9 @@ class TwinScene {
  private:
   OffscreenRenderer& renderer();
   void paintPaper();
+  // Copies the changed part of paper() into the model's texture; returns
+  // that rectangle in the texture's pixels (empty when nothing changed).
+  cv::Rect copyPaperToModel();
 
   TwinSceneOptions options_;
   RobotModel robot_;
@@ -98,6 +101,7 @@ class TwinScene {
   MjDataPtr data_;
   cv::Mat paper_;
   cv::Rect paper_dirty_;  // of paper_, not yet in the model's texture
+  int paper_texture_ = -1;
   std::unique_ptr<OffscreenRenderer> renderer_;
 };
 
