@@ -181,9 +181,7 @@ class Writer {
           << "\" specular=\"0.1\"/>\n";
     }
     if (options_.include_scene && options_.include_workspace) {
-      const SheetConfig& sheet = options_.scene.sheet;
-      const int width = static_cast<int>(std::lround(sheet.width * 1000 * sheet.texture_px_per_mm));
-      const int height = static_cast<int>(std::lround(sheet.height * 1000 * sheet.texture_px_per_mm));
+      const auto [width, height] = paperTextureSize(options_);
       out << "    <texture name=\"" << kPaperTextureName << "\" type=\"2d\" builtin=\"flat\" rgb1=\"1 1 1\" "
           << "rgb2=\"1 1 1\" width=\"" << width << "\" height=\"" << height << "\"/>\n";
       out << "    <material name=\"paper\" texture=\"" << kPaperTextureName
@@ -444,6 +442,13 @@ class Writer {
 };
 
 }  // namespace
+
+std::array<int, 2> paperTextureSize(const MjcfOptions& options) {
+  if (!options.include_scene || !options.include_workspace) return {0, 0};
+  const SheetConfig& sheet = options.scene.sheet;
+  return {static_cast<int>(std::lround(sheet.width * 1000 * sheet.texture_px_per_mm)),
+          static_cast<int>(std::lround(sheet.height * 1000 * sheet.texture_px_per_mm))};
+}
 
 std::string buildMjcf(const std::string& urdf_path, const JointPoses& poses, const MjcfOptions& options) {
   return Writer(urdf_path, poses, options).build();

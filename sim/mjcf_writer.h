@@ -3,6 +3,7 @@
 // of the robot is typed twice.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "backend/twin_config.h"
@@ -35,6 +36,10 @@ struct MjcfOptions {
 // MJCF text for MuJoCo 2.2 from a URDF file, with the named poses written as
 // keyframes; throws naming the file on any error.
 std::string buildMjcf(const std::string& urdf_path, const JointPoses& poses, const MjcfOptions& options);
+
+// The paper texture's width and height in pixels, {0, 0} when the scene
+// has no sheet (known before the model is built).
+std::array<int, 2> paperTextureSize(const MjcfOptions& options);
 
 // MJCF text of the contact fixture: the right hand's pen, its felt tip and
 // its contact exactly as buildMjcf writes them, the table and the sheet of

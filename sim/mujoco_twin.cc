@@ -143,6 +143,9 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   options.mjcf.camera_mount_error = mountError(p);
   options.mjcf.pen_friction = p.pen_friction;
   options.mjcf.pen_contact = config_.pen_contact;
+  // The first picture is wanted a second or two of robot time after the
+  // start: its renderer is made meanwhile, beside the simulation.
+  options.background_renderer = true;
   scene_ = std::make_unique<TwinScene>(options);
 
   steps_per_tick_ = static_cast<int>(std::lround(config_.control_period / config_.physics_timestep));

@@ -146,6 +146,7 @@ struct OffscreenRenderer::Impl {
   };
   std::vector<Upload> uploads;
   std::vector<RegionTexture> region_textures;
+  bool context_made = false;  // MuJoCo's (makeContext)
 
   RegionTexture* regionTexture(int texture) {
     for (RegionTexture& t : region_textures)
@@ -202,24 +203,51 @@ struct OffscreenRenderer::Impl {
   void release() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, const std::vector<int>& region_textures)
-    : impl_(std::make_unique<Impl>()) {
-  // llvmpipe renders with one thread per core when told how many there are.
-  setenv("LP_NUM_THREADS", "2", 0);
+OffscreenRenderer::OffscreenRenderer(const cv::Size& large_texture) : impl_(std::make_unique<Impl>()) {
+  configureEnvironment();
   impl_->gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!impl_->gl) throw std::runtime_error("OSMesa: cannot create a software rendering context");
-  impl_->window_width = model->vis.global.offwidth;
-  impl_->window_height = model->vis.global.offheight;
-  impl_->window.resize(static_cast<size_t>(impl_->window_width) * impl_->window_height * 4);
-  impl_->makeCurrent();
   mjv_defaultScene(&impl_->scene);
   mjv_defaultOption(&impl_->option);
   mjv_defaultCamera(&impl_->camera);
   mjr_defaultContext(&impl_->context);
+  // Made current once on a pixel: the first time in a process this starts
+  // the software renderer (its compiler among it), a tenth of a second.
+  impl_->window_width = impl_->window_height = 1;
+  impl_->window.resize(4);
+  impl_->makeCurrent();
+  if (!large_texture.empty()) {
+    const std::vector<unsigned char> white(static_cast<size_t>(large_texture.area()) * 3, 255);
+    const PixelStoreGuard guard;
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, large_texture.width, large_texture.height, 0, GL_RGB,
+                 GL_UNSIGNED_BYTE, white.data());
+    glFinish();
+    glDeleteTextures(1, &texture);
+  }
+  impl_->release();
+}
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, const std::vector<int>& region_textures)
+    : OffscreenRenderer(cv::Size()) {
+  makeContext(model, region_textures);
+}
+
+void OffscreenRenderer::makeContext(const mjModel* model, const std::vector<int>& region_textures) {
+  if (impl_->context_made) throw std::logic_error("OffscreenRenderer: the context is made already");
+  impl_->window_width = model->vis.global.offwidth;
+  impl_->window_height = model->vis.global.offheight;
+  impl_->window.resize(static_cast<size_t>(impl_->window_width) * impl_->window_height * 4);
+  impl_->makeCurrent();
   mjv_makeScene(model, &impl_->scene, 2000);
   mjr_makeContext(model, &impl_->context, mjFONTSCALE_100);
+  impl_->context_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
+    impl_->release();
     throw std::runtime_error("MuJoCo: the offscreen framebuffer is not available");
   }
   for (int texture : region_textures) {
@@ -230,12 +258,19 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const std::vector<int
   impl_->release();
 }
 
+void OffscreenRenderer::configureEnvironment() {
+  // llvmpipe renders with one thread per core when told how many there are.
+  if (!getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "2", 0);
+}
+
 OffscreenRenderer::~OffscreenRenderer() {
   if (impl_->gl) {
-    impl_->makeCurrent();
-    mjr_freeContext(&impl_->context);
+    if (impl_->context_made) {
+      impl_->makeCurrent();
+      mjr_freeContext(&impl_->context);
+      impl_->release();
+    }
     mjv_freeScene(&impl_->scene);
-    impl_->release();
     OSMesaDestroyContext(impl_->gl);
   }
 }
@@ -313,7 +348,7 @@ void OffscreenRenderer::prepareCamera(const mjModel* model, mjData* data, int ca
 
 void OffscreenRenderer::drawPrepared(cv::Mat& bgr) {
   Impl& r = *impl_;
-  if (!r.model) throw std::runtime_error("OffscreenRenderer: nothing prepared to draw");
+  if (!r.model || !r.context_made) throw std::runtime_error("OffscreenRenderer: nothing prepared to draw");
   r.makeCurrent();
   for (const Impl::Upload& upload : r.uploads) {
     RegionTexture* region_texture = r.regionTexture(upload.texture);

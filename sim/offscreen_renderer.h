@@ -19,9 +19,27 @@ class OffscreenRenderer {
   // (uploadTextureRegion), such as the paper the pen inks. Every texture is
   // sent whole here, from model->tex_rgb.
   explicit OffscreenRenderer(const mjModel* model, const std::vector<int>& region_textures = {});
+  // The same in two steps, so that the first can run before the model
+  // exists: the software OpenGL context, then MuJoCo's context for the
+  // model (once). Nothing can be drawn before the second. A texture of
+  // large_texture's size (RGB, with mipmaps) is made and deleted in the
+  // first step: most of a large texture's first upload is the fresh memory
+  // the software renderer takes for it, which its allocator then keeps for
+  // the next one. Measured here, mjr_makeContext took 190-340 ms, of which
+  // the paper's first upload all but 100-125 ms; after the first step had
+  // made a texture of the paper's size, 100-125 ms (the first step paying
+  // the rest, before the model is needed).
+  explicit OffscreenRenderer(const cv::Size& large_texture = cv::Size());
+  void makeContext(const mjModel* model, const std::vector<int>& region_textures = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Tells the software renderer how many threads to draw with, unless the
+  // environment says so already; the constructor does it too. Call it in
+  // the thread that owns the environment before creating a renderer in
+  // another one (setenv must not race with getenv).
+  static void configureEnvironment();
 
   // Renders the named-by-id model camera so that the picture follows the
   // pinhole intrinsics exactly (focal lengths and principal point), into a

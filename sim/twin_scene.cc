@@ -10,6 +10,7 @@
 namespace baxter {
 
 TwinScene::TwinScene(TwinSceneOptions options) : options_(std::move(options)) {
+  if (options_.background_renderer) startRenderer();
   if (options_.urdf_path.empty()) options_.urdf_path = defaultUrdfPath();
   if (options_.poses_path.empty()) options_.poses_path = defaultPosesPath();
   robot_ = RobotModel::fromUrdfFile(options_.urdf_path);
@@ -19,6 +20,7 @@ TwinScene::TwinScene(TwinSceneOptions options) : options_(std::move(options)) {
   data_ = MjDataPtr(mj_makeData(model_.get()));
   if (options_.mjcf.include_scene) paintPaper();
   mj_forward(model_.get(), data_.get());
+  if (options_.background_renderer) continueRenderer();
 }
 
 TwinScene::~TwinScene() = default;
@@ -135,7 +137,79 @@ std::vector<int> regionTextures(int paper_texture) {
 
 }  // namespace
 
+// What the background thread makes MuJoCo's context and its warm-up
+// pictures from, all its own.
+struct TwinScene::RendererStart {
+  MjModelPtr model;
+  std::vector<mjtNum> qpos;
+  std::vector<int> region_textures;
+  CameraIntrinsics left_hand_camera;
+};
+
+void TwinScene::startRenderer() {
+  OffscreenRenderer::configureEnvironment();  // here: setenv must not race with getenv
+  const auto [width, height] = paperTextureSize(options_.mjcf);
+  renderer_job_ = std::async(
+      std::launch::async, [start = renderer_start_.get_future(), paper = cv::Size(width, height)]() mutable {
+        auto renderer = std::make_unique<OffscreenRenderer>(paper);
+        // Throws (broken promise) when the scene could not be built.
+        const std::unique_ptr<RendererStart> s = start.get();
+        const mjModel* m = s->model.get();
+        renderer->makeContext(m, s->region_textures);
+        // The pictures are thrown away: drawing them has the software renderer
+        // compile what the first real picture needs (the overview camera sees
+        // the paper, which the hand camera at the model's first pose may not).
+        // A failure here is the first real picture's to report.
+        try {
+          MjDataPtr data(mj_makeData(m));
+          mju_copy(data->qpos, s->qpos.data(), m->nq);
+          mj_kinematics(m, data.get());
+          mj_camlight(m, data.get());
+          cv::Mat image;
+          const int hand = mj_name2id(m, mjOBJ_CAMERA, kLeftHandCameraName);
+          if (hand >= 0) renderer->renderCamera(m, data.get(), hand, s->left_hand_camera, image);
+          const int overview = mj_name2id(m, mjOBJ_CAMERA, kOverviewCameraName);
+          if (overview >= 0) {
+            CameraIntrinsics small;
+            small.width = 320;
+            small.height = 200;
+            small.fx = small.fy = 200;
+            small.cx = (small.width - 1) / 2.0;
+            small.cy = (small.height - 1) / 2.0;
+            renderer->renderCamera(m, data.get(), overview, small, image);
+          }
+        } catch (const std::exception&) {
+        }
+        return renderer;
+      });
+}
+
+void TwinScene::continueRenderer() {
+  // The renderer takes every texture from the model: the paper as it is now
+  // goes in first, and what is inked from now on is sent in rectangles.
+  copyPaperToModel();
+  // No data race by construction: the background thread reads only this
+  // copy of the model (its tex_rgb, which mjr_makeContext uploads, and the
+  // geometry the warm-up pictures are drawn from) and its own mjData, never
+  // the scene's model or data, which the simulation thread goes on writing
+  // (the paper texture in renderer(), the sheet's pose). The copy is taken
+  // here, in the simulation thread, handed over through the promise and
+  // freed by the background thread. The warm-up's prepared picture, which
+  // names the copy, is replaced by the first real one (prepareCamera)
+  // before anything is drawn; after the job the renderer is used with the
+  // scene's model, as one made in this thread.
+  auto start = std::make_unique<RendererStart>();
+  start->model = MjModelPtr(mj_copyModel(nullptr, model_.get()));
+  start->qpos.assign(data_->qpos, data_->qpos + model_->nq);
+  start->region_textures = regionTextures(paper_texture_);
+  start->left_hand_camera = options_.mjcf.scene.left_hand_camera;
+  renderer_start_.set_value(std::move(start));
+}
+
 OffscreenRenderer& TwinScene::renderer() {
+  // A renderer created in the background (startRenderer): waited for here,
+  // which orders everything its thread did before what follows.
+  if (renderer_job_.valid()) renderer_ = renderer_job_.get();
   if (!renderer_) {
     copyPaperToModel();  // the new context takes every texture from the model
     renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), regionTextures(paper_texture_));

@@ -3,6 +3,7 @@
 // description, with cameras rendered on request.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -22,6 +23,13 @@ struct TwinSceneOptions {
   std::string urdf_path;   // default: models/baxter.urdf
   std::string poses_path;  // default: models/poses.yaml
   MjcfOptions mjcf;
+  // Creates the renderer in a background thread, begun as the scene is
+  // built: the OpenGL context meanwhile, then MuJoCo's rendering context
+  // with every texture and a picture of the left hand camera and of the
+  // overview camera, which has the software renderer compile what it draws
+  // with. The first picture asked later waits only for what is left of it.
+  // Otherwise the first picture creates the renderer itself.
+  bool background_renderer = false;
 };
 
 class TwinScene {
@@ -86,6 +94,9 @@ class TwinScene {
   cv::Mat renderOverview(int width, int height);
 
  private:
+  struct RendererStart;
+  void startRenderer();
+  void continueRenderer();
   OffscreenRenderer& renderer();
   void paintPaper();
   // Copies the changed part of paper() into the model's texture; returns
@@ -103,6 +114,12 @@ class TwinScene {
   cv::Rect paper_dirty_;  // of paper_, not yet in the model's texture
   int paper_texture_ = -1;
   std::unique_ptr<OffscreenRenderer> renderer_;
+  // The renderer being created in the background (destroying the future
+  // waits for its thread), and what its thread waits for once it has the
+  // OpenGL context. Declared last, the promise goes first when a
+  // constructor throws: the thread then ends instead of waiting.
+  std::future<std::unique_ptr<OffscreenRenderer>> renderer_job_;
+  std::promise<std::unique_ptr<RendererStart>> renderer_start_;
 };
 
 }  // namespace baxter
