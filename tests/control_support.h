@@ -4,7 +4,6 @@
 // the twin's ground truth for the checks.
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -19,9 +18,11 @@
 
 namespace baxter::test {
 
-// Heap allocations counted by a test binary that replaces operator new
-// (control_test does); zero elsewhere.
-inline std::atomic<long> allocation_count{0};
+// Heap allocations of this thread, counted by a test binary that replaces
+// operator new (control_test does); zero elsewhere. Per thread: the twin
+// has threads of its own (its renderer is made in the background while the
+// arm moves), and what they allocate is no control tick's.
+inline thread_local long allocation_count = 0;
 
 // One logged control tick.
 struct ControlTick {
@@ -178,11 +179,11 @@ class ControlRig {
     for (const PenSample& sample : samples) {
       twin_.read(input.state);
       input.target = toRobotFrame(sample, rMo_);
-      const long allocations_before = allocation_count.load();
+      const long allocations_before = allocation_count;
       const auto start = std::chrono::steady_clock::now();
       controller_->update(input, output);
       update_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      allocations_ += allocation_count.load() - allocations_before;
+      allocations_ += allocation_count - allocations_before;
       ++ticks_;
       ControlTick tick;
       tick.time = input.state.time;

@@ -18,8 +18,8 @@
 #include "model/model_files.h"
 #include "mujoco_twin.h"
 
-// Counts every heap allocation of this test binary, so that the tests can
-// check that a control tick makes none.
+// Counts every heap allocation of this test binary, in the thread that
+// makes it, so that the tests can check that a control tick makes none.
 void* operator new(std::size_t size) {
   ++baxter::test::allocation_count;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
