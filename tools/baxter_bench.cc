@@ -19,6 +19,7 @@
 #include "mujoco_model.h"
 #include "mujoco_twin.h"
 #include "pen_friction.h"
+#include "render_bench.h"
 #include "planning/stroke_extraction.h"
 #include "scenario/scenario.h"
 #include "sweep_bench.h"
@@ -70,14 +71,6 @@ double measureStepRealTimeFactor(baxter::TwinScene& scene, double simulated_seco
   for (int i = 0; i < 5; ++i) runs.push_back(measureStepRealTimeFactorOnce(scene, simulated_seconds / 5));
   std::sort(runs.begin(), runs.end());
   return runs[runs.size() / 2];
-}
-
-double measureRenderMilliseconds(baxter::TwinScene& scene, int frames) {
-  scene.resetToPose("drawing_ready");
-  scene.renderLeftHandCamera();  // context creation and texture upload
-  const auto start = Clock::now();
-  for (int i = 0; i < frames; ++i) scene.renderLeftHandCamera();
-  return secondsSince(start) * 1000.0 / frames;
 }
 
 // One logged control tick, as a drawing session keeps it.
@@ -399,7 +392,7 @@ int main(int argc, char** argv) {
   app.add_option("--sim-seconds", seconds, "simulated time for the stepping figure")
       ->check(finite & CLI::Range(0.1, 3600.0))
       ->capture_default_str();
-  app.add_option("--frames", frames, "frames for the rendering figure")
+  app.add_option("--frames", frames, "pictures for frame_ms and frame_after_ink_ms")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   bool sweep = false;
@@ -464,7 +457,12 @@ int main(int argc, char** argv) {
     figures["mujoco_version"] = baxter::mujocoVersion();
     figures["timestep_s"] = scene.model()->opt.timestep;
     figures["mj_step_rtf"] = measureStepRealTimeFactor(scene, seconds);
-    figures["render_ms_640x400"] = measureRenderMilliseconds(scene, frames);
+    {
+      const baxter::RenderFigures render = baxter::measureRenderFigures(frames);
+      figures["first_frame_ms"] = render.first_frame_ms;
+      figures["frame_after_ink_ms"] = render.frame_after_ink_ms;
+      figures["frame_ms"] = render.frame_ms;
+    }
     // The robot backend alone (the median of three runs).
     std::vector<TwinFigures> runs;
     for (int i = 0; i < 3; ++i) runs.push_back(measureTwin());
