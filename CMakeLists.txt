@@ -12,6 +12,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# What a program costs before it does anything is the dynamic loader's work
+# on every library it needs (some 300 through ROS, ViSP, OpenCV's codecs and
+# GDAL), and a sweep pays it for each of its thousands of runs: programs and
+# libraries record only the libraries they call.
+add_link_options(LINKER:--as-needed)
+
 option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
 set(BAXTER_SOURCE_EXCLUDE "" CACHE STRING "Regular expression of src/ and tests/ files to leave out of the build (work in progress)")
@@ -42,7 +48,9 @@ set(BAXTER_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+# OpenCV and ViSP by the modules the code includes, each library of the
+# project linking those it uses (calib3d: hw/ only).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc calib3d)
 # SVG++ (header-only, Debian's libsvgpp-dev, with its rapidxml_ns parser) on
 # Boost's headers: the SVG reader of the stroke planner.
 find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp)
