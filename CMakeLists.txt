@@ -11,12 +11,20 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # What a program costs before it does anything is the dynamic loader's work
 # on every library it needs (some 300 through ROS, ViSP, OpenCV's codecs and
-# GDAL), and a sweep pays it for each of its thousands of runs: programs and
-# libraries record only the libraries they call.
+# GDAL): a sweep pays it for each of its thousands of runs. So programs and
+# libraries record only the libraries they call (--as-needed), and the
+# project's own libraries are shared, so that a program can load some of
+# them only once a command needs them (tools/CMakeLists.txt) and still have
+# one copy of the core. Programs and libraries find them in build/lib by a
+# path relative to themselves ($ORIGIN), from any working folder.
 add_link_options(LINKER:--as-needed)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
@@ -38,6 +46,9 @@ option(BAXTER_WITH_MUJOCO "Build the MuJoCo simulation backend (sim/)" ${_mujoco
 option(BAXTER_WITH_ROS "Build the ROS backend for the real Baxter (hw/)" ${_ros_default})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Position-independent code may otherwise not inline a library's own
+# functions into each other (another library could replace them); none does.
+add_compile_options(-fno-semantic-interposition)
 if(BAXTER_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()

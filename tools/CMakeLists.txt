@@ -4,12 +4,15 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
   message(FATAL_ERROR "CLI11 (Debian package libcli11-dev) is needed for the command-line programs")
 endif()
 
-# The commands (run, report, compare, sweep, play) and the one file that knows
-# which backends were built (backends.cc), shared by baxter-draw and the
-# bench. baxter-draw is built in every configuration: with neither backend
-# it still plans strokes and says which backend a command would need.
-add_library(baxter_commands STATIC backends.cc draw_run.cc draw_sweep.cc compare_pool.cc compare_output.cc
-                                   draw_play.cc)
+# The commands (camera, strokes, run, report, compare, sweep, play) and the
+# one file that knows which backends were built (backends.cc), shared by
+# baxter-draw and the bench. baxter-draw is built in every configuration:
+# with neither backend it still plans strokes and says which backend a
+# command would need. A shared library, which baxter-draw loads only once
+# it has read a command (draw_commands.h): loading it, with OpenCV's codecs,
+# ViSP, MuJoCo, OSMesa and ROS, is most of what a short command costs.
+add_library(baxter_commands SHARED backends.cc draw_commands.cc draw_run.cc draw_sweep.cc compare_pool.cc
+                                   compare_output.cc draw_play.cc)
 target_include_directories(baxter_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(baxter_commands PUBLIC baxter_core)
 if(BAXTER_WITH_MUJOCO)
@@ -21,8 +24,20 @@ if(BAXTER_WITH_ROS)
   target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_ROS)
 endif()
 
+# The command line alone: compiled with the commands' headers and usage
+# requirements, it links none of their libraries and loads the commands'
+# library by its path relative to the program (build/lib from build/bin).
 add_executable(baxter-draw baxter_draw.cc)
-target_link_libraries(baxter-draw PRIVATE baxter_commands)
+file(RELATIVE_PATH _lib_from_bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+target_include_directories(baxter-draw SYSTEM
+                           PRIVATE $<TARGET_PROPERTY:baxter_commands,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(
+  baxter-draw PRIVATE $<TARGET_PROPERTY:baxter_commands,INTERFACE_COMPILE_DEFINITIONS>
+                      BAXTER_COMMANDS_LIBRARY="${_lib_from_bin}/$<TARGET_FILE_NAME:baxter_commands>")
+target_compile_options(baxter-draw PRIVATE $<TARGET_PROPERTY:baxter_commands,INTERFACE_COMPILE_OPTIONS>)
+target_link_options(baxter-draw PRIVATE $<TARGET_PROPERTY:baxter_commands,INTERFACE_LINK_OPTIONS>)
+target_link_libraries(baxter-draw PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(baxter-draw baxter_commands)
 
 if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-mjcf baxter_mjcf.cc)

@@ -4,147 +4,58 @@
 // built-in shape, ordered and timed, with pictures to check them by; `run`
 // and `compare` draw scenarios, `sweep` many seeded, perturbed variants of
 // them (locally or as a Slurm job array); `play` plays tic-tac-toe against the robot.
-#include <CLI/CLI.hpp>
-#include <thread>
+//
+// This program is only the command line: it links none of the project's
+// libraries, and loads the commands' (draw_commands.h) once it has read a
+// command to do, so that --help or a refusal starts at once.
+#include <dlfcn.h>
+#include <signal.h>
 
-#include <chrono>
+#include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
-#include "backends.h"
-#include "draw_play.h"
-#include "draw_run.h"
-#include "draw_sweep.h"
-#include "io/interrupt.h"
-#include "io/result_folder.h"
-#include "session/drawing_run.h"
+#include <stdexcept>
+#include <thread>
 
-#include "io/text_file.h"
+#include "draw_commands.h"
 #include "planning/shapes.h"
-#include "planning/stroke_files.h"
-#include "planning/stroke_plan.h"
 
 namespace {
 
-// The strokes command's options as typed, millimetres and mm/s.
-struct StrokesOptions {
-  std::string input;
-  std::string out_dir = "out/strokes";
-  double mm_per_px = 0.0;
-  std::string size;
-  std::string centre = "0,0";
-  int threshold = 70;
-  std::string tracing = "graph";
-  std::string order = "auto";
-  std::string timing = "smooth";
-  double speed_mm_s = 50.0;
-  double acceleration_mm_s2 = 500.0;
-  double hover_mm = 50.0;
-  double corner_mm = 0.25;
-  double tolerance_mm = 0.05;
-  double spur_px = 0.0;
-  bool allow_long = false;  // more strokes or a longer drawing than the planner's bounds
-};
-
-std::string millimetres(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", metres * 1000.0);
-  return text;
-}
-
-baxter::StrokePlanConfig planConfig(const StrokesOptions& o) {
-  baxter::StrokePlanConfig config;
-  // The planner checks the ranges; a NaN or infinity is a typing error here.
-  const std::pair<const char*, double> numbers[] = {
-      {"--mm-per-px", o.mm_per_px}, {"--speed", o.speed_mm_s}, {"--acceleration", o.acceleration_mm_s2},
-      {"--hover", o.hover_mm},      {"--corner", o.corner_mm}, {"--tolerance", o.tolerance_mm},
-      {"--spur-px", o.spur_px}};
-  for (const auto& [option, value] : numbers) {
-    if (!std::isfinite(value) || std::abs(value) > 1e9) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%g", value);
-      throw std::runtime_error(std::string(option) + " " + text + ": not a finite number of a sane size");
-    }
-  }
-  config.metres_per_pixel = o.mm_per_px / 1000.0;
-  if (!o.size.empty()) {
-    double width = 0, height = 0;
-    char extra = 0;
-    const int read = std::sscanf(o.size.c_str(), "%lfx%lf%c", &width, &height, &extra);
-    if (!(read == 1 || read == 2) || !(width > 0) || !std::isfinite(width) ||
-        (read == 2 && (!(height > 0) || !std::isfinite(height)))) {
-      throw std::runtime_error("--size " + o.size + ": give W or WxH in millimetres, e.g. --size 200x150");
-    }
-    config.fit_size = Eigen::Vector2d(width, read == 2 ? height : 0.0) / 1000.0;
-  }
-  double x = 0, y = 0;
-  char extra = 0;
-  if (std::sscanf(o.centre.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2 || !std::isfinite(x) ||
-      !std::isfinite(y)) {
-    throw std::runtime_error("--center " + o.centre + ": give X,Y in millimetres, e.g. --center 0,-20");
-  }
-  config.centre = Eigen::Vector2d(x, y) / 1000.0;
-  config.extraction.threshold = o.threshold;
-  config.extraction.tracing =
-      o.tracing == "thesis" ? baxter::StrokeTracing::kThesisContours : baxter::StrokeTracing::kSkeletonGraph;
-  config.extraction.spur_length_px = o.spur_px;
-  config.ordering = o.order == "optimise" ? baxter::StrokeOrdering::kShortestTravel
-                    : o.order == "keep"   ? baxter::StrokeOrdering::kAsGiven
-                                          : baxter::StrokeOrdering::kAutomatic;
-  config.svg_tolerance = o.tolerance_mm / 1000.0;
-  config.timing.method =
-      o.timing == "thesis" ? baxter::TimingMethod::kThesisConstantSpeed : baxter::TimingMethod::kSpeedProfile;
-  config.timing.max_drawing_speed = o.speed_mm_s / 1000.0;
-  config.timing.max_acceleration = o.acceleration_mm_s2 / 1000.0;
-  config.timing.hover_height = o.hover_mm / 1000.0;
-  config.timing.landing_height = std::min(config.timing.landing_height, config.timing.hover_height);
-  config.timing.corner_deviation = o.corner_mm / 1000.0;
-  config.allow_long_plans = o.allow_long;
-  return config;
-}
-
-int runStrokes(const StrokesOptions& options) {
-  const baxter::StrokePlanConfig config = planConfig(options);
-  baxter::checkResultTarget(options.out_dir);  // before any work
-  const baxter::StrokePlan plan = baxter::planStrokes(options.input, config);
-  baxter::ResultFolder folder(options.out_dir);
-  baxter::writeTextFileAtomically(folder.path() + "/strokes.json", baxter::strokesJson(plan.strokes));
-  baxter::writeTextFileAtomically(folder.path() + "/strokes.svg",
-                                  baxter::strokesSvg(plan.strokes, config.sheet));
-  baxter::writeImageAtomically(folder.path() + "/preview.png",
-                               baxter::renderPreview(plan.trajectory, config.sheet));
-  folder.finish();
-  const std::string json_path = folder.target() + "/strokes.json";
-  const std::string svg_path = folder.target() + "/strokes.svg";
-  const std::string preview_path = folder.target() + "/preview.png";
-  for (const std::string& note : plan.notes) std::cout << "note: " << note << "\n";
-  std::cout << options.input << ": " << plan.strokes.size() << " strokes, pen down "
-            << millimetres(plan.figures.pen_down_length) << " mm, pen up "
-            << millimetres(plan.figures.pen_up_length) << " mm (travel between strokes "
-            << millimetres(plan.pen_up_travel) << " mm";
-  if (plan.reordered)
-    std::cout << ", " << millimetres(plan.pen_up_travel_as_given) << " mm in the input's order";
-  char seconds[32];
-  std::snprintf(seconds, sizeof seconds, "%.1f", plan.figures.duration);
-  std::cout << "), drawing time " << seconds << " s\n"
-            << "wrote " << json_path << ", " << svg_path << ", " << preview_path << "\n";
-  return 0;
+// The commands' library (draw_commands.h), found from where this program
+// is (build/lib beside build/bin), whatever the working folder; throws one
+// line when it cannot be loaded. Its functions are bound when first called
+// (RTLD_LAZY), as a program's own libraries are, not all of those of its
+// two hundred libraries at once.
+using CommandEntry = int (*)(const baxter::DrawCommand&);
+CommandEntry loadCommands() {
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::string path = (self.parent_path() / BAXTER_COMMANDS_LIBRARY).lexically_normal().string();
+  void* library = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (!library) throw std::runtime_error(std::string("cannot load the commands: ") + dlerror());
+  const auto entry = reinterpret_cast<CommandEntry>(dlsym(library, "baxterDrawCommand"));
+  if (!entry) throw std::runtime_error(path + " has no baxterDrawCommand: not this program's library");
+  return entry;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // First of all, so that a stop asked for at any time is seen.
-  baxter::installInterruptHandlers();
+  // First of all, so that a stop asked for at any time is seen: Ctrl-C and
+  // SIGTERM wait, blocked, until the commands' library installs its
+  // handlers (baxterDrawCommand), which unblocks them.
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  sigprocmask(SIG_BLOCK, &stops, nullptr);
+  baxter::DrawCommand command;
   CLI::App app{"baxter-draw: Baxter drawing with a pen, in the twin or on the robot"};
   app.require_subcommand(1);
   CLI::App* camera = app.add_subcommand("camera", "Render the left hand camera's picture of the scene");
-  std::string out_dir = "out/camera";
-  std::string pose = "drawing_ready";
-  camera->add_option("--out", out_dir, "output folder")->capture_default_str();
-  camera->add_option("--pose", pose, "named pose of models/poses.yaml")->capture_default_str();
+  camera->add_option("--out", command.camera_out, "output folder")->capture_default_str();
+  camera->add_option("--pose", command.camera_pose, "named pose of models/poses.yaml")->capture_default_str();
 
   // CLI::Range lets NaN through (no comparison with it is true), and a NaN
   // centre went on into the plan: every number is checked finite when read.
@@ -165,7 +76,7 @@ int main(int argc, char** argv) {
         return std::string();
       },
       "X,Y");
-  StrokesOptions so;
+  baxter::StrokesOptions& so = command.strokes;
   CLI::App* strokes = app.add_subcommand(
       "strokes",
       "Plan a drawing: strokes from an image, an SVG or a built-in shape, ordered and timed; writes\n"
@@ -233,7 +144,7 @@ int main(int argc, char** argv) {
   strokes->add_flag("--allow-long", so.allow_long,
                     "plan more than 5000 strokes or a drawing of over an hour");
 
-  baxter::RunOptions ro;
+  baxter::RunOptions& ro = command.run;
   int seed = 0;
   CLI::App* run = app.add_subcommand(
       "run",
@@ -255,18 +166,14 @@ int main(int argc, char** argv) {
   run->add_flag("--dry-run", ro.dry_run, "ros: everything but sending commands (the robot does not move)");
   run->add_option("--master", ro.master_uri, "ros: the ROS master URI, instead of ROS_MASTER_URI");
 
-  std::string report_bag, report_out;
   CLI::App* report = app.add_subcommand(
       "report",
       "Rebuild a robot drawing's pictures, log, plots, metrics.json and report.html from the bag its run\n"
       "recorded (OUT/run.bag of `run --backend ros`).");
-  report->add_option("BAG", report_bag, "the run's bag")->required()->check(CLI::ExistingFile);
-  report->add_option("--out", report_out, "output folder")->required();
+  report->add_option("BAG", command.report_bag, "the run's bag")->required()->check(CLI::ExistingFile);
+  report->add_option("--out", command.report_out, "output folder")->required();
 
-  std::vector<std::string> compare_scenarios;
-  int compare_runs = 3;
-  int compare_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::string compare_out;
+  command.compare_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   CLI::App* compare = app.add_subcommand(
       "compare",
       "Run a matrix of scenarios, each several times with its own seed, in parallel processes, and\n"
@@ -274,17 +181,17 @@ int main(int argc, char** argv) {
       "coverage - spurious_ink - min(chamfer_mm / 4 mm, 1) - (1 - pen_force_in_band_fraction) / 2,\n"
       "the match values beside the thesis's Tables 4 and 5) and compare.html (the drawn pictures in a\n"
       "grid, each run's score).");
-  compare->add_option("SCENARIO", compare_scenarios, "scenario files")->required();
-  compare->add_option("--runs", compare_runs, "runs per scenario")
+  compare->add_option("SCENARIO", command.compare_scenarios, "scenario files")->required();
+  compare->add_option("--runs", command.compare_runs, "runs per scenario")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  compare->add_option("--jobs", compare_jobs, "runs at once")
+  compare->add_option("--jobs", command.compare_jobs, "runs at once")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  compare->add_option("--out", compare_out, "output folder")->required();
+  compare->add_option("--out", command.compare_out, "output folder")->required();
 
-  baxter::SweepOptions sw;
-  sw.jobs = compare_jobs;
+  baxter::SweepOptions& sw = command.sweep;
+  sw.jobs = command.compare_jobs;
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "Run a sweep: the runs a sweep file describes (base scenarios, grid axes over any field, random\n"
@@ -319,32 +226,28 @@ int main(int argc, char** argv) {
   sweep->add_option("--budget-mb", sw.budget_mb, "the other run folders trimmed to this size in all")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
-  std::string task_dir;
-  int task_index = 0;
   CLI::App* sweep_task = app.add_subcommand(
       "sweep-task",
       "Draw one run of a sweep by its index (what each local or Slurm task runs) and write its "
       "result file");
-  sweep_task->add_option("DIR", task_dir, "the sweep's folder")->required();
-  sweep_task->add_option("INDEX", task_index, "the run's index")->required()->check(CLI::Range(0, 1 << 30));
-  std::string status_dir;
+  sweep_task->add_option("DIR", command.task_dir, "the sweep's folder")->required();
+  sweep_task->add_option("INDEX", command.task_index, "the run's index")
+      ->required()
+      ->check(CLI::Range(0, 1 << 30));
   CLI::App* sweep_status =
       app.add_subcommand("sweep-status", "A sweep's runs by status, and its queued Slurm tasks");
-  sweep_status->add_option("DIR", status_dir, "the sweep's folder")->required();
-  std::string collect_dir;
-  int collect_keep = 3;
-  double collect_budget = 2000.0;
+  sweep_status->add_option("DIR", command.status_dir, "the sweep's folder")->required();
   CLI::App* sweep_collect =
       app.add_subcommand("sweep-collect", "Gather a sweep's result files into results.sqlite and sweep.html");
-  sweep_collect->add_option("DIR", collect_dir, "the sweep's folder")->required();
-  sweep_collect->add_option("--keep", collect_keep, "as sweep's --keep")
+  sweep_collect->add_option("DIR", command.collect_dir, "the sweep's folder")->required();
+  sweep_collect->add_option("--keep", command.collect_keep, "as sweep's --keep")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  sweep_collect->add_option("--budget-mb", collect_budget, "as sweep's --budget-mb")
+  sweep_collect->add_option("--budget-mb", command.collect_budget, "as sweep's --budget-mb")
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
 
-  baxter::PlayOptions po;
+  baxter::PlayOptions& po = command.play;
   CLI::App* play = app.add_subcommand(
       "play",
       "Play tic-tac-toe against the robot (the thesis's section 9): the robot draws the board, then\n"
@@ -380,9 +283,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     std::string commands;
     bool known = false;
-    for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
-      commands += (commands.empty() ? "" : ", ") + command->get_name();
-      known = known || command->get_name() == argv[1];
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
     }
     if (!known) {
       std::cerr << "baxter-draw: unknown command '" << argv[1] << "' (commands: " << commands << ")\n";
@@ -395,57 +298,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }
+  // What the command needs of its command line beyond the options.
+  if (*seed_option) ro.seed = seed;
+  if (run->parsed() && ro.out_dir.empty())
+    ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
+  po.opponent_given = opponent_option->count() > 0;
+  command.name = app.get_subcommands().front()->get_name();
   try {
-    if (camera->parsed()) {
-      baxter::renderScenePictures(out_dir, pose);
-      return 0;
-    }
-    if (run->parsed()) {
-      if (*seed_option) ro.seed = seed;
-      if (ro.out_dir.empty()) ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
-      const baxter::RunOutcome outcome = baxter::runScenario(ro);
-      std::cout << baxter::outcomeLine(outcome) << "\n";
-      const nlohmann::json& m = outcome.metrics;
-      if (!m.value("completed", false)) {
-        std::cerr << "baxter-draw: " << m.value("stop_reason", std::string("stopped early"))
-                  << " (what was done is in " << outcome.out_dir << ")\n";
-      }
-      for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
-      return outcome.exitStatus();
-    }
-    if (report->parsed()) {
-      const baxter::RunOutcome outcome = baxter::reportFromBag(report_bag, report_out);
-      std::cout << baxter::outcomeLine(outcome)
-                << (outcome.metrics.value("completed", false) ? "" : " (the drawing stopped early)") << "\n";
-      for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
-      return outcome.metrics.value("completed", false) ? (outcome.violations.empty() ? 0 : 2) : 1;
-    }
-    if (compare->parsed()) {
-      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-      return baxter::compareScenarios(compare_scenarios, compare_runs, compare_jobs, compare_out, self);
-    }
-    if (sweep->parsed()) {
-      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-      return baxter::runSweep(sw, self);
-    }
-    if (sweep_task->parsed()) return baxter::runSweepTask(task_dir, task_index);
-    if (sweep_status->parsed()) return baxter::sweepStatus(status_dir);
-    if (sweep_collect->parsed()) return baxter::sweepCollect(collect_dir, collect_keep, collect_budget);
-    if (strokes->parsed()) return runStrokes(so);
-    if (play->parsed()) {
-      po.opponent_given = opponent_option->count() > 0;
-      const baxter::PlayOutcome outcome = baxter::playGame(po);
-      std::cout << po.out_dir << "/report.html: " << outcome.game["winner"].get<std::string>() << " after "
-                << outcome.game["moves"].size() << " moves, board coverage "
-                << outcome.metrics["board"].value("coverage", 0.0) << ", "
-                << outcome.game.value("robot_time_s", 0.0) << " s robot time in " << outcome.wall_time_s
-                << " s\n";
-      return 0;
-    }
+    return loadCommands()(command);
   } catch (const std::exception& e) {
     std::cerr << "baxter-draw: " << e.what() << "\n";
-    if (baxter::interruptRequested()) return baxter::interruptExitStatus(baxter::interruptSignal());
     return 1;
   }
-  return 1;
 }

@@ -131,13 +131,6 @@ std::vector<Stroke> circleMarkShape(double size, const Eigen::Vector2d& centre, 
 
 bool isShapeSpec(const std::string& text) { return text.rfind("shape:", 0) == 0; }
 
-std::string shapeSpecHelp() {
-  return "shape:rectangle[:WxH] (default 300x150), shape:circle[:D] (100), shape:smiley[:D] (200), "
-         "shape:board[:S] (150), shape:cross[:S] (30), shape:circle-mark[:S] (30), "
-         "shape:cross@ROW,COL or shape:circle-mark@ROW,COL (the mark in a cell of a 150 mm board, "
-         "rows 1-3 from the top, columns 1-3 from the left); sizes in millimetres";
-}
-
 namespace {
 
 struct ShapeName {

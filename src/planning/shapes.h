@@ -110,7 +110,13 @@ std::vector<Stroke> shapeFromSpec(const std::string& spec,
 // Whether the text names a built-in shape (starts with "shape:").
 bool isShapeSpec(const std::string& text);
 
-// The syntax of shapeFromSpec, for help texts.
-std::string shapeSpecHelp();
+// The syntax of shapeFromSpec, for help texts; inline, so that a program's
+// help needs nothing of the core's libraries.
+inline std::string shapeSpecHelp() {
+  return "shape:rectangle[:WxH] (default 300x150), shape:circle[:D] (100), shape:smiley[:D] (200), "
+         "shape:board[:S] (150), shape:cross[:S] (30), shape:circle-mark[:S] (30), "
+         "shape:cross@ROW,COL or shape:circle-mark@ROW,COL (the mark in a cell of a 150 mm board, "
+         "rows 1-3 from the top, columns 1-3 from the left); sizes in millimetres";
+}
 
 }  // namespace baxter
