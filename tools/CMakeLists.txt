@@ -10,7 +10,7 @@ endif()
 # with neither backend it still plans strokes and says which backend a
 # command would need. A shared library, which baxter-draw loads only once
 # it has read a command (draw_commands.h): loading it, with OpenCV's codecs,
-# ViSP, MuJoCo, OSMesa and ROS, is most of what a short command costs.
+# ViSP, MuJoCo and OSMesa, is most of what a short command costs.
 add_library(baxter_commands SHARED backends.cc draw_commands.cc draw_run.cc draw_sweep.cc compare_pool.cc
                                    compare_output.cc draw_play.cc)
 target_include_directories(baxter_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -20,8 +20,15 @@ if(BAXTER_WITH_MUJOCO)
   target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_MUJOCO)
 endif()
 if(BAXTER_WITH_ROS)
-  target_link_libraries(baxter_commands PUBLIC baxter_hw)
-  target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_ROS)
+  # The ROS half of backends.cc, a module of its own (backends_ros.h) that
+  # backends.cc loads from beside itself only when a command needs the
+  # robot or its bags: the twin's runs never load roscpp and rosbag.
+  add_library(baxter_backend_ros MODULE backends_ros.cc)
+  target_link_libraries(baxter_backend_ros PRIVATE baxter_hw)
+  target_include_directories(baxter_backend_ros PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(baxter_commands baxter_backend_ros)
+  target_compile_definitions(baxter_commands PRIVATE BAXTER_HAVE_ROS
+                                                     BAXTER_ROS_BACKEND_MODULE="$<TARGET_FILE_NAME:baxter_backend_ros>")
 endif()
 
 # The command line alone: compiled with the commands' headers and usage

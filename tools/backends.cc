@@ -21,9 +21,8 @@
 #include "twin_scene.h"
 #endif
 #ifdef BAXTER_HAVE_ROS
-#include "ros_backend.h"
-#include "ros_bench.h"
-#include "ros_recording.h"
+#include <dlfcn.h>
+#include "backends_ros.h"
 #endif
 
 namespace baxter {
@@ -67,35 +66,28 @@ class TwinBackend : public OpenedBackend {
 #endif
 
 #ifdef BAXTER_HAVE_ROS
-class RosRobotBackend : public OpenedBackend {
- public:
-  RosRobotBackend(std::unique_ptr<RosBaxter> robot, std::string bag)
-      : robot_(std::move(robot)), poses_(JointPoses::load(defaultPosesPath())), bag_(std::move(bag)) {}
-  RobotBackend& robot() override { return *robot_; }
-  const RobotModel& model() const override { return robot_->model(); }
-  const JointPoses& poses() const override { return poses_; }
-  void finishDrawing(const DrawingRunResult& run, nlohmann::json& metrics,
-                     std::map<std::string, std::string>& files) override {
-    robot_->exitControlMode();
-    robot_->stopRecording();
-    if (!bag_.empty()) {
-      appendSessionRecord(bag_,
-                          SessionRecord{run.context.effective_scenario, run.plan.trajectory, run.session});
-    }
-    const RosLoopFigures loop = robot_->loopFigures();
-    metrics["ros_ticks"] = loop.ticks;
-    metrics["ros_missed_ticks"] = loop.missed_ticks;
-    metrics["ros_max_tick_gap_ms"] = loop.max_tick_gap_ms;
-    metrics["ros_max_state_age_ms"] = loop.max_state_age_ms;
-    metrics["ros_realtime_scheduling"] = loop.realtime;
-    if (!bag_.empty()) files["run.bag"] = bag_;
+// The ROS backend's module (backends_ros.h), from beside this library
+// (build/lib); what names the work that needs it, for the error.
+const RosBackendModule* loadRosModule(const std::string& what) {
+  Dl_info self{};
+  if (!dladdr(reinterpret_cast<void*>(&loadRosModule), &self) || !self.dli_fname) {
+    throw std::runtime_error(what + ": cannot tell where the ROS backend's module is");
   }
+  const std::string path =
+      (std::filesystem::path(self.dli_fname).parent_path() / BAXTER_ROS_BACKEND_MODULE).string();
+  void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error(what + ": cannot load the ROS backend (" + dlerror() + ")");
+  using Entry = const RosBackendModule* (*)();
+  const auto entry = reinterpret_cast<Entry>(dlsym(handle, "baxterRosBackendModule"));
+  if (!entry) throw std::runtime_error(what + ": " + path + " is not the ROS backend's module");
+  return entry();
+}
 
- private:
-  std::unique_ptr<RosBaxter> robot_;
-  JointPoses poses_;
-  std::string bag_;
-};
+// Loaded the first time a command needs it, and kept.
+const RosBackendModule& rosModule(const std::string& what) {
+  static const RosBackendModule* const module = loadRosModule(what);
+  return *module;
+}
 #endif
 
 }  // namespace
@@ -122,19 +114,7 @@ std::unique_ptr<OpenedBackend> openBackend(const std::string& name, const Backen
   }
   if (name == "ros") {
 #ifdef BAXTER_HAVE_ROS
-    RosBackendOptions ros;
-    ros.master_uri = options.master_uri;
-    ros.dry_run = options.dry_run;
-    ros.control_period = options.control_period;
-    ros.bag_path = options.bag_path;
-    std::unique_ptr<RosBaxter> robot = RosBaxter::connect(ros);
-    if (!options.quiet) {
-      std::cerr << "baxter-draw: connected to " << robot->description() << "; model from "
-                << robot->modelSource() << "\n";
-    }
-    if (!options.yes && !options.dry_run) confirmMotion(*robot, options.motion_plan);
-    if (!options.dry_run) robot->enable();
-    return std::make_unique<RosRobotBackend>(std::move(robot), options.bag_path);
+    return rosModule(what).open(options, &confirmMotion);
 #else
     notBuilt(name, what);
 #endif
@@ -192,31 +172,24 @@ void renderScenePictures(const std::string& out_dir, const std::string& pose) {
 
 RecordedRun readRecordedRun(const std::string& bag_path) {
 #ifdef BAXTER_HAVE_ROS
-  RecordedSession record = readSessionRecord(bag_path);
-  return RecordedRun{std::move(static_cast<SessionRecord&>(record)), std::move(record.topic_counts)};
+  return rosModule(bag_path + ": reading a robot's recording").readRecordedRun(bag_path);
 #else
   notBuilt("ros", bag_path + ": reading a robot's recording");
 #endif
 }
 
 nlohmann::json measureBackendRoundTrip(const std::string& program, const std::string& echo_argument) {
-  nlohmann::json figures = nlohmann::json::object();
 #ifdef BAXTER_HAVE_ROS
-  const RosRoundTrip trip = measureRosRoundTrip(program, echo_argument, 2500, 500.0);
-  figures["ros_roundtrip_ms"] = trip.median_ms;
-  figures["ros_roundtrip_p99_ms"] = trip.p99_ms;
-  figures["ros_roundtrip_max_ms"] = trip.max_ms;
-  figures["ros_roundtrip_answered"] = trip.sent ? static_cast<double>(trip.received) / trip.sent : 0.0;
-  figures["ros_master"] = trip.private_master ? "private rosmaster on loopback" : trip.master;
+  return rosModule("the ROS round trip").measureRoundTrip(program, echo_argument);
 #else
   (void)program, (void)echo_argument;
+  return nlohmann::json::object();
 #endif
-  return figures;
 }
 
 int runBackendEcho() {
 #ifdef BAXTER_HAVE_ROS
-  return runRosEcho();
+  return rosModule("the ROS echo").runEcho();
 #else
   return 1;
 #endif

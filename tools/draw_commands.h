@@ -3,7 +3,8 @@
 // baxter-draw reads its command line before it loads that library and all
 // it needs (OpenCV's codecs with GDAL, ViSP, MuJoCo, OSMesa: some two
 // hundred libraries, most of a short command's time), so that --help, a
-// refused command line or a misspelt command cost none of it.
+// refused command line or a misspelt command cost none of it; the twin's
+// runs then never load ROS either (backends_ros.h).
 #pragma once
 
 #include <string>
