@@ -24,7 +24,6 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_link_options(LINKER:--as-needed)
 set(BUILD_SHARED_LIBS ON)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
@@ -46,9 +45,12 @@ option(BAXTER_WITH_MUJOCO "Build the MuJoCo simulation backend (sim/)" ${_mujoco
 option(BAXTER_WITH_ROS "Build the ROS backend for the real Baxter (hw/)" ${_ros_default})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Position-independent code may otherwise not inline a library's own
-# functions into each other (another library could replace them); none does.
-add_compile_options(-fno-semantic-interposition)
+# A shared library's functions may otherwise not be inlined into each other
+# (another library could replace them), as they were in the static
+# libraries before; none of the project's does. Programs are not
+# interposed anyway.
+add_compile_options(
+  $<$<OR:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY>,$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>>:-fno-semantic-interposition>)
 if(BAXTER_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()
