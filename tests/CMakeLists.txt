@@ -41,6 +41,34 @@ add_test(NAME src_isolation.catches_a_mujoco_include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/src_isolation.cmake)
 set_tests_properties(src_isolation.catches_a_mujoco_include PROPERTIES WILL_FAIL TRUE)
 
+# What a command does not use it does not load: the loader's work on some
+# 300 libraries is most of a short command's time, and each of a sweep's
+# runs pays it. baxter-draw's help and the command line's refusals load
+# none of the project's libraries; the twin's runs load no ROS, which a
+# robot's bag does. (expect_libraries.cmake: COMMAND, EXPECTED_EXIT, and
+# the regular expressions of the libraries that must not, and must, load.)
+function(baxter_expect_libraries name expected_exit not_loaded loaded)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:baxter-draw>;${ARGN}"
+                                -DEXPECTED_EXIT=${expected_exit} "-DNOT_LOADED=${not_loaded}"
+                                "-DLOADED=${loaded}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_libraries.cmake)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
+endfunction()
+set(_project_libraries "lib(baxter_|opencv_|visp_|mujoco|OSMesa|gdal|roscpp|rosbag)")
+baxter_expect_libraries(process_start.help_loads_no_library 0 "${_project_libraries}" "" --help)
+baxter_expect_libraries(process_start.a_commands_help_loads_no_library 0 "${_project_libraries}" "" run --help)
+baxter_expect_libraries(process_start.a_refused_command_line_loads_no_library 1 "${_project_libraries}" ""
+                        run x.yaml --nope)
+baxter_expect_libraries(process_start.a_misspelt_command_loads_no_library 1 "${_project_libraries}" "" rnu)
+if(BAXTER_WITH_MUJOCO)
+  baxter_expect_libraries(process_start.the_twin_loads_no_ros 0 "lib(roscpp|rosbag)" "libOSMesa" camera --out
+                          ${CMAKE_BINARY_DIR}/process_start/camera)
+endif()
+if(BAXTER_WITH_ROS)
+  # Not a bag: the command fails, having loaded the ROS backend to read it.
+  baxter_expect_libraries(process_start.a_bag_loads_ros 1 "" "librosbag" report
+                          ${CMAKE_SOURCE_DIR}/scenarios/default.yaml --out ${CMAKE_BINARY_DIR}/process_start/report)
+endif()
+
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 if(BAXTER_SOURCE_EXCLUDE)
   list(FILTER test_sources EXCLUDE REGEX "${BAXTER_SOURCE_EXCLUDE}")
