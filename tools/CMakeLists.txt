@@ -53,7 +53,7 @@ if(BAXTER_WITH_MUJOCO)
   add_executable(baxter-pose-finder baxter_pose_finder.cc)
   target_link_libraries(baxter-pose-finder PRIVATE baxter_core)
 
-  add_executable(baxter-bench baxter_bench.cc sweep_bench.cc)
+  add_executable(baxter-bench baxter_bench.cc sweep_bench.cc start_bench.cc)
   target_link_libraries(baxter-bench PRIVATE baxter_commands nlohmann_json::nlohmann_json)
 
   # The generated models, for MuJoCo's viewer and for inspection; rebuilt
