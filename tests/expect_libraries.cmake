@@ -4,6 +4,7 @@
 # NOT_LOADED and that one matches LOADED (each when given): a command must
 # not load what it does not use (most of a short run's start, paid by each
 # of a sweep's runs), and must load what it does.
+cmake_minimum_required(VERSION 3.25)  # for the lists of loaded libraries (CMP0007)
 execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files ${COMMAND}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status STREQUAL "${EXPECTED_EXIT}")
@@ -26,4 +27,4 @@ if(NOT LOADED STREQUAL "" AND NOT loaded MATCHES "${LOADED}")
   list(JOIN loaded "\n  " loaded)
   message(FATAL_ERROR "did not load ${LOADED}; it loaded:\n  ${loaded}")
 endif()
-message(STATUS "${count} libraries loaded, none matching '${NOT_LOADED}', one matching '${LOADED}'")
+message(STATUS "${count} libraries loaded, as expected (not: '${NOT_LOADED}', loaded: '${LOADED}')")
