@@ -105,6 +105,7 @@ std::vector<std::string> builtBackends() {
 
 std::unique_ptr<OpenedBackend> openBackend(const std::string& name, const BackendOptions& options) {
   const std::string what = "--backend " + name;
+  (void)options;  // a build with neither backend opens none
   if (name == "sim") {
 #ifdef BAXTER_HAVE_MUJOCO
     return std::make_unique<TwinBackend>(options.twin);
