@@ -11,6 +11,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# What a program costs before it does anything is the dynamic loader's work
+# on every library it needs (some 300 through ROS, ViSP, OpenCV's codecs and
+# GDAL): a sweep pays it for each of its thousands of runs. So programs and
+# libraries record only the libraries they call (--as-needed), and the
+# project's own libraries are shared, so that a program can load some of
+# them only once a command needs them (tools/CMakeLists.txt) and still have
+# one copy of the core. Programs and libraries find them in build/lib by a
+# path relative to themselves ($ORIGIN), from any working folder.
+add_link_options(LINKER:--as-needed)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 option(BAXTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(BAXTER_BUILD_TESTS "Build the ctest suite" ON)
@@ -32,6 +45,12 @@ option(BAXTER_WITH_MUJOCO "Build the MuJoCo simulation backend (sim/)" ${_mujoco
 option(BAXTER_WITH_ROS "Build the ROS backend for the real Baxter (hw/)" ${_ros_default})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# A shared library's functions may otherwise not be inlined into each other
+# (another library could replace them), as they were in the static
+# libraries before; none of the project's does. Programs are not
+# interposed anyway.
+add_compile_options(
+  $<$<OR:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY>,$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>>:-fno-semantic-interposition>)
 if(BAXTER_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()
@@ -42,7 +61,9 @@ set(BAXTER_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+# OpenCV and ViSP by the modules the code includes, each library of the
+# project linking those it uses (calib3d: hw/ only).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc calib3d)
 # SVG++ (header-only, Debian's libsvgpp-dev, with its rapidxml_ns parser) on
 # Boost's headers: the SVG reader of the stroke planner.
 find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp)
