@@ -22,6 +22,7 @@
 #include "render_bench.h"
 #include "planning/stroke_extraction.h"
 #include "scenario/scenario.h"
+#include "start_bench.h"
 #include "sweep_bench.h"
 #include "twin_scene.h"
 #include "vision/dot_tracker.h"
@@ -428,6 +429,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     nlohmann::json figures = measureStrokeExtraction(7);
+    {
+      const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe");
+      figures["process_start_ms"] =
+          baxter::measureProcessStartMilliseconds((self.parent_path() / "baxter-draw").string(), 20);
+    }
     const std::string scenarios = baxter::modelsDirectory() + "/../scenarios";
     {
       // The default drawing, whole, in this process; the median of three by
