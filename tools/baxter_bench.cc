@@ -194,6 +194,9 @@ void replayDrawingPhysics(const baxter::Scenario& scenario, const std::vector<do
                           SessionFigures& figures) {
   using namespace baxter;
   MujocoTwin twin{scenario.twin};
+  // The renderer the twin makes in the background is done before the clock
+  // starts (a picture waits for it; it reads the state and changes nothing).
+  twin.scene().renderLeftHandCamera();
   mjModel* m = twin.scene().model();
   mjData* d = twin.scene().data();
   const int pen = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
