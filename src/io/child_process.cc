@@ -46,14 +46,20 @@ namespace {
 
 bool forked_copy = false;
 
-// The child's side of startChild up to exec (or the function): its signal
-// mask, process group, files, folder and standard input. Only
-// async-signal-safe calls.
-void prepareChild(const ChildSpec& spec, pid_t parent) {
+// SIGINT and SIGTERM, the stop requests (io/interrupt.h).
+sigset_t stopSignals() {
   sigset_t stops;
   sigemptyset(&stops);
   sigaddset(&stops, SIGINT);
   sigaddset(&stops, SIGTERM);
+  return stops;
+}
+
+// The child's side of startChild up to exec (or the function): its signal
+// mask, process group, files, folder and standard input. Only
+// async-signal-safe calls.
+void prepareChild(const ChildSpec& spec, pid_t parent) {
+  const sigset_t stops = stopSignals();
   sigprocmask(spec.handles_interrupts ? SIG_BLOCK : SIG_UNBLOCK, &stops, nullptr);
   if (spec.own_process_group) {
     setpgid(0, 0);
@@ -82,10 +88,7 @@ void prepareChild(const ChildSpec& spec, pid_t parent) {
 [[noreturn]] void runForkedCopy(const ChildSpec& spec, pid_t parent) {
   forked_copy = true;
   prepareChild(spec, parent);
-  sigset_t stops;
-  sigemptyset(&stops);
-  sigaddset(&stops, SIGINT);
-  sigaddset(&stops, SIGTERM);
+  const sigset_t stops = stopSignals();
   sigprocmask(SIG_UNBLOCK, &stops, nullptr);
   int status = 1;
   try {
@@ -124,10 +127,8 @@ pid_t startChild(const ChildSpec& spec) {
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);
-    sigset_t stops, old;
-    sigemptyset(&stops);
-    sigaddset(&stops, SIGINT);
-    sigaddset(&stops, SIGTERM);
+    const sigset_t stops = stopSignals();
+    sigset_t old;
     // Blocked across the fork, so that a stop sent meanwhile reaches the
     // copy once its set-up is done (and the parent as it was).
     if (spec.handles_interrupts) pthread_sigmask(SIG_BLOCK, &stops, &old);
