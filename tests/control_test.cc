@@ -20,6 +20,21 @@
 
 // Counts every heap allocation of this test binary, in the thread that
 // makes it, so that the tests can check that a control tick makes none.
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the allocator is the sanitizer's: an operator new
+// replaced beside it pairs some libraries' allocations (LLVM's, in OSMesa,
+// as the twin makes its renderer in the background) with the wrong free.
+// The sanitizer's own hook counts them instead, every malloc and new.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void countAllocation(const volatile void*, std::size_t) { ++baxter::test::allocation_count; }
+void ignoreFree(const volatile void*) {}
+// Both hooks must be given, or none is installed.
+const int allocation_hook = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+#else
 void* operator new(std::size_t size) {
   ++baxter::test::allocation_count;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -27,6 +42,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace baxter {
 namespace {
@@ -286,6 +302,11 @@ INSTANTIATE_TEST_SUITE_P(EveryController, GuardTest,
                          });
 
 TEST(Control, AnUpdateAllocatesNothingAndTakesMicroseconds) {
+  // The counter counts (a call of operator new is never left out).
+  const long counted = test::allocation_count;
+  void* allocated = ::operator new(64);
+  EXPECT_EQ(test::allocation_count, counted + 1);
+  ::operator delete(allocated);
   for (const ControllerType type : {ControllerType::kPosition, ControllerType::kVelocity,
                                     ControllerType::kJointTorque, ControllerType::kImpedance}) {
     test::ControlRig rig(TwinConfig{}, configFor(type), kNominalSheet);
@@ -299,8 +320,14 @@ TEST(Control, AnUpdateAllocatesNothingAndTakesMicroseconds) {
               << rig.log().size() << " updates\n";
     EXPECT_EQ(rig.allocationsInUpdate(), 0) << controllerTypeName(type);
     // Far inside a 2 ms tick even on a loaded machine (the figure itself is
-    // the bench's to measure, not a test's).
-    EXPECT_LT(rig.meanUpdateMicroseconds(), 500.0) << controllerTypeName(type);
+    // the bench's to measure, not a test's); the sanitizers' build runs
+    // several times slower, beside the twin's renderer being made.
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr double kUpdateBoundUs = 5000.0;
+#else
+    constexpr double kUpdateBoundUs = 500.0;
+#endif
+    EXPECT_LT(rig.meanUpdateMicroseconds(), kUpdateBoundUs) << controllerTypeName(type);
   }
 }
 
