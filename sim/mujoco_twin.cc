@@ -111,7 +111,8 @@ struct MujocoTwin::Arm {
   }
 };
 
-MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, const std::string& poses_path)
+MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, const std::string& poses_path,
+                       TwinRendering rendering)
     : config_(config), sensor_rng_(config.seed), camera_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {
   checkConfig(config_);
   TwinSceneOptions options;
@@ -145,7 +146,7 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   options.mjcf.pen_contact = config_.pen_contact;
   // The first picture is wanted a second or two of robot time after the
   // start: its renderer is made meanwhile, beside the simulation.
-  options.background_renderer = true;
+  options.background_renderer = rendering == TwinRendering::kInBackground;
   scene_ = std::make_unique<TwinScene>(options);
 
   steps_per_tick_ = static_cast<int>(std::lround(config_.control_period / config_.physics_timestep));

@@ -33,12 +33,18 @@ inline constexpr int kTwinCameras = 3;
 // Baxter's name of a camera (left_hand_camera, right_hand_camera, head_camera).
 const char* cameraName(TwinCamera camera);
 
+// When a twin makes its camera renderer: in a background thread as it is
+// built (a drawing's first picture then waits for little), or at its first
+// picture (a twin that may take none spends nothing on it).
+enum class TwinRendering { kInBackground, kOnFirstPicture };
+
 class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk {
  public:
   // Builds the twin; throws naming the file or field on a set-up error. Empty
   // paths mean the models/ folder's files.
   explicit MujocoTwin(const TwinConfig& config, const std::string& urdf_path = "",
-                      const std::string& poses_path = "");
+                      const std::string& poses_path = "",
+                      TwinRendering rendering = TwinRendering::kInBackground);
   ~MujocoTwin() override;
 
   // RobotBackend

@@ -19,9 +19,10 @@
 namespace baxter::test {
 
 // Heap allocations of this thread, counted by a test binary that replaces
-// operator new (control_test does); zero elsewhere. Per thread: the twin
-// has threads of its own (its renderer is made in the background while the
-// arm moves), and what they allocate is no control tick's.
+// operator new (control_test does; under AddressSanitizer, through the
+// sanitizer's allocation hook); zero elsewhere. Per thread: the twin has
+// threads of its own (its renderer is made in the background while the arm
+// moves), and what they allocate is no control tick's.
 inline thread_local long allocation_count = 0;
 
 // One logged control tick.
@@ -135,7 +136,8 @@ class ControlRig {
  public:
   ControlRig(const TwinConfig& twin_config, const ControllerConfig& controller_config,
              const Eigen::Isometry3d& believed_rMo)
-      : twin_(twin_config),
+      // No picture is taken: no renderer is made.
+      : twin_(twin_config, "", "", TwinRendering::kOnFirstPicture),
         chain_(twin_.scene().robot().armChain("base", "right_pen_tip")),
         config_(controller_config),
         rMo_(believed_rMo) {
