@@ -19,8 +19,8 @@
 #include "mujoco_model.h"
 #include "mujoco_twin.h"
 #include "pen_friction.h"
-#include "render_bench.h"
 #include "planning/stroke_extraction.h"
+#include "render_bench.h"
 #include "scenario/scenario.h"
 #include "start_bench.h"
 #include "sweep_bench.h"
@@ -181,7 +181,7 @@ struct SessionFigures {
   double sim_seconds = 0;
   double wall_seconds = 0, cpu_seconds = 0;  // the session
   double physics_wall_seconds = 0, physics_cpu_seconds = 0;
-  double contact_fraction = 0;  // of the replayed physics steps, with the pen on the paper
+  double contact_fraction = 0;                    // of the replayed physics steps, with the pen on the paper
   double solver_iterations = 0, constraints = 0;  // per replayed step, mean
   double controller_update_us = 0;
   nlohmann::json breakdown;
