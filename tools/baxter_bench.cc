@@ -32,10 +32,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using baxter::secondsSince;  // the commands' own (draw_run.h)
 
 // Processor seconds of this process (every thread) and of the children it
 // has waited for (gnuplot).
