@@ -252,6 +252,53 @@ TEST_F(SweepCommandTest, PrintOnlyListsTheTasksForAnotherScheduler) {
   EXPECT_TRUE(fs::exists(root_ / "other" / "keep.txt"));
 }
 
+// What squeue says of an earlier --slurm call's tasks decides whether the
+// sweep may be called again: a task pending or running would run twice, one
+// completing (CG: ended, its processes being ended) will not. A stand-in
+// squeue on PATH says which, so that this holds without a cluster's timing.
+TEST_F(SweepCommandTest, AnEarlierSlurmTaskStillQueuedRefusesTheSweepButOneCompletingDoesNot) {
+  const fs::path sweep = writeSweep("queued", "scenarios: mark.yaml\ndraws: 1\n");
+  const fs::path out = root_ / "out";
+  ASSERT_EQ(run({"sweep", sweep.string(), "--out", out.string(), "--print-only"}, "first").exit_code, 0)
+      << log("first");
+  fs::create_directories(out / "slurm");
+  std::ofstream(out / "slurm" / "jobs.txt") << "41 runs 0-0\n";
+  const fs::path bin = root_ / "bin";
+  fs::create_directories(bin);
+  const fs::path squeue = bin / "squeue";
+  const char* path = std::getenv("PATH");
+  const std::string old_path = path ? path : "";
+  setenv("PATH", (bin.string() + ":" + old_path).c_str(), 1);
+  auto squeueSays = [&](const std::string& state) {
+    std::ofstream(squeue) << "#!/bin/sh\necho \"$@\" >> '" << (root_ / "squeue-args.txt").string()
+                          << "'\necho '41_0 " << state << "'\n";
+    fs::permissions(squeue, fs::perms::owner_all);
+  };
+  squeueSays("R");
+  const ChildExit refused = run({"sweep", sweep.string(), "--out", out.string(), "--print-only"}, "running");
+  ASSERT_EQ(run({"sweep-status", out.string()}, "status-running").exit_code, 0) << log("status-running");
+  squeueSays("CG");
+  const ChildExit accepted =
+      run({"sweep", sweep.string(), "--out", out.string(), "--print-only"}, "completing");
+  ASSERT_EQ(run({"sweep-status", out.string()}, "status-completing").exit_code, 0)
+      << log("status-completing");
+  setenv("PATH", old_path.c_str(), 1);
+  EXPECT_EQ(refused.exit_code, 1) << log("running");
+  EXPECT_NE(log("running").find("1 tasks of this sweep are still queued in Slurm (jobs 41)"),
+            std::string::npos)
+      << log("running");
+  EXPECT_NE(log("status-running").find("1 tasks pending or running"), std::string::npos)
+      << log("status-running");
+  EXPECT_EQ(accepted.exit_code, 0) << log("completing");
+  EXPECT_NE(log("completing").find("1 to run"), std::string::npos) << log("completing");
+  EXPECT_NE(log("status-completing").find("0 tasks pending or running"), std::string::npos)
+      << log("status-completing");
+  // The job asked about by its id, one line per task.
+  const std::string args = readTextFile((root_ / "squeue-args.txt").string(), "squeue's arguments");
+  EXPECT_NE(args.find("-r"), std::string::npos) << args;
+  EXPECT_NE(args.find("-j 41"), std::string::npos) << args;
+}
+
 // A single-node Slurm cluster of the test's own (tests/slurm_cluster.sh).
 class SlurmSweepTest : public SweepCommandTest {
  protected:

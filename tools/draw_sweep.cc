@@ -146,18 +146,28 @@ std::vector<std::string> submittedJobs(const fs::path& dir) {
   return jobs;
 }
 
-// How many of the jobs' tasks Slurm still holds (pending or running);
-// -1 when squeue cannot say.
-int queuedTasks(const std::vector<std::string>& jobs, const fs::path& scratch) {
+// How many of the jobs' tasks Slurm still holds (pending or running, and,
+// with `completing`, those whose processes are still being ended); -1 when
+// squeue cannot say.
+int queuedTasks(const std::vector<std::string>& jobs, const fs::path& scratch, bool completing) {
   if (jobs.empty()) return 0;
   std::string list;
   for (const std::string& job : jobs) list += (list.empty() ? "" : ",") + job;
   try {
-    // One line per task (-r), only the job id field; finished jobs are gone.
-    const std::string out = captureOutput({"squeue", "-h", "-r", "-o", "%i", "-j", list}, scratch);
+    // One line per task (-r): its id and state; finished jobs are gone. A
+    // task in COMPLETING (CG) has ended and its processes are being ended:
+    // it will not run again, so a sweep called again just after a killed
+    // task need not wait for it; one waiting for results does (it may
+    // still be writing its file).
+    const std::string out = captureOutput({"squeue", "-h", "-r", "-o", "%i %t", "-j", list}, scratch);
     int count = 0;
     std::istringstream lines(out);
-    for (std::string line; std::getline(lines, line);) count += !line.empty();
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream fields(line);
+      std::string id, state;
+      fields >> id >> state;
+      count += !id.empty() && (completing || state != "CG");
+    }
     return count;
   } catch (const std::exception& e) {
     // squeue refuses ids it has forgotten (finished a while ago): none queued.
@@ -273,7 +283,7 @@ void waitForSlurm(const fs::path& dir, const SweepPlan& plan, const std::vector<
     if (pending.empty()) break;
     if (secondsSince(last_queue_check) >= 2.0) {
       last_queue_check = Clock::now();
-      if (queuedTasks(jobs, dir / "slurm") == 0) {
+      if (queuedTasks(jobs, dir / "slurm", /*completing=*/true) == 0) {
         // A last look: a task may have written its file as it left the queue.
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         gather();
@@ -399,7 +409,7 @@ int runSweep(const SweepOptions& o, const std::string& program) {
   // Tasks of an earlier --slurm call still queued would run twice.
   const std::vector<std::string> earlier_jobs = submittedJobs(dir);
   if (!earlier_jobs.empty()) {
-    const int queued = queuedTasks(earlier_jobs, dir / "slurm");
+    const int queued = queuedTasks(earlier_jobs, dir / "slurm", /*completing=*/false);
     if (queued > 0) {
       std::string ids;
       for (const std::string& job : earlier_jobs) ids += " " + job;
@@ -521,7 +531,7 @@ int sweepStatus(const std::string& sweep_dir) {
   }
   const std::vector<std::string> jobs = submittedJobs(dir);
   if (!jobs.empty()) {
-    const int queued = queuedTasks(jobs, dir / "slurm");
+    const int queued = queuedTasks(jobs, dir / "slurm", /*completing=*/false);
     std::cout << "  Slurm: jobs";
     for (const std::string& job : jobs) std::cout << " " << job;
     if (queued < 0)
