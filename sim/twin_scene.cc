@@ -10,11 +10,15 @@
 namespace baxter {
 
 TwinScene::TwinScene(TwinSceneOptions options) : options_(std::move(options)) {
-  if (options_.background_renderer) startRenderer();
   if (options_.urdf_path.empty()) options_.urdf_path = defaultUrdfPath();
   if (options_.poses_path.empty()) options_.poses_path = defaultPosesPath();
-  robot_ = RobotModel::fromUrdfFile(options_.urdf_path);
+  // The poses first: their YAML is parsed in a forked child under a time
+  // limit (io/time_limited.h), and a fork while the renderer's thread is in
+  // the allocator leaves the child that thread's locks (AddressSanitizer's
+  // allocator is not reset at a fork: the child hung in CI).
   poses_ = JointPoses::load(options_.poses_path);
+  if (options_.background_renderer) startRenderer();
+  robot_ = RobotModel::fromUrdfFile(options_.urdf_path);
   mjcf_ = buildMjcf(options_.urdf_path, poses_, options_.mjcf);
   model_ = loadMjcf(mjcf_, "model generated from " + options_.urdf_path, &warnings_);
   data_ = MjDataPtr(mj_makeData(model_.get()));
