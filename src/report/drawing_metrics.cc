@@ -258,6 +258,11 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["max_joint_torque_nm"] = max_torque;
   m["max_measured_effort_nm"] = max_effort;
   m["sheet_residual_px"] = result.sheet.residual_px;
+  int search_places = 0;
+  for (const SheetSearchPlace& place : result.sheet_search)
+    search_places += place.reached && !place.move.isApprox(Eigen::Isometry3d::Identity());
+  m["sheet_search_places"] = search_places;
+  m["final_picture_search_place"] = result.final_picture_search_place;
   m["drawing_time_s"] = result.drawing_time_s;
   m["settle_wait_s"] = result.settle_wait_s;
   m["settle_timeouts"] = result.settle_timeouts;

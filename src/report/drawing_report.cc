@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -75,6 +76,53 @@ cv::Mat dotSearchPicture(const SheetEstimate& sheet, bool found) {
   cv::putText(picture, caption, cv::Point(6, kBand - 7), cv::FONT_HERSHEY_SIMPLEX, 0.45,
               found ? green : cv::Scalar(80, 80, 255), 1, cv::LINE_AA);
   return picture;
+}
+
+cv::Mat sheetSearchPicture(const std::vector<SheetSearchPlace>& places) {
+  if (places.empty()) return {};
+  // Each place's last picture with what its search found, at half its
+  // size, four to a row, named by the camera's move.
+  constexpr int kColumns = 4;
+  constexpr int kLabel = 20;
+  std::vector<cv::Mat> tiles;
+  cv::Size tile_size;
+  for (const SheetSearchPlace& place : places) {
+    cv::Mat tile = dotSearchPicture(place.seen, place.found);
+    if (!tile.empty()) {
+      cv::resize(tile, tile, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+      tile_size = tile.size();
+    }
+    tiles.push_back(tile);
+  }
+  if (tile_size.area() == 0) tile_size = cv::Size(320, 212);
+  const int rows = static_cast<int>((places.size() + kColumns - 1) / kColumns);
+  cv::Mat sheet(rows * (tile_size.height + kLabel), kColumns * tile_size.width, CV_8UC3,
+                cv::Scalar(40, 40, 40));
+  for (size_t i = 0; i < places.size(); ++i) {
+    const SheetSearchPlace& place = places[i];
+    const cv::Point corner(static_cast<int>(i % kColumns) * tile_size.width,
+                           static_cast<int>(i / kColumns) * (tile_size.height + kLabel));
+    char label[160];
+    const Eigen::AngleAxisd tilt(place.move.linear());
+    const Eigen::Vector3d axis = tilt.angle() * tilt.axis() * 180.0 / M_PI;
+    if (place.move.isApprox(Eigen::Isometry3d::Identity()))
+      std::snprintf(label, sizeof(label), "%zu: initial pose", i);
+    else
+      std::snprintf(label, sizeof(label), "%zu: back %.0f mm, tilted x %+.0f y %+.0f deg", i,
+                    std::abs(place.move.translation().z()) * 1000, axis.x() + 0.0, axis.y() + 0.0);
+    const cv::Scalar colour = place.found ? cv::Scalar(0, 200, 0) : cv::Scalar(80, 80, 255);
+    cv::putText(sheet, label, corner + cv::Point(4, kLabel - 6), cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1,
+                cv::LINE_AA);
+    const cv::Rect area(corner + cv::Point(0, kLabel), tile_size);
+    if (!tiles[i].empty() && tiles[i].size() == tile_size && tiles[i].type() == CV_8UC3) {
+      tiles[i].copyTo(sheet(area));
+    } else {
+      cv::putText(sheet, place.reached ? "no picture" : "out of the left arm's reach",
+                  area.tl() + cv::Point(8, tile_size.height / 2), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  cv::Scalar(200, 200, 200), 1, cv::LINE_AA);
+    }
+  }
+  return sheet;
 }
 
 nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& result, nlohmann::json metrics,
@@ -155,6 +203,10 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
   if (dots_found || result.failure == SessionFailure::kSheetNotFound) {
     picture("dot_search.png", dotSearchPicture(result.sheet, dots_found),
             dots_found ? "Dot search (the dots found)" : "Dot search (what the search found)");
+  }
+  if (!result.sheet_search.empty()) {
+    picture("sheet_search.png", sheetSearchPicture(result.sheet_search),
+            "Sheet search (the places the hand camera looked from)");
   }
   if (!context.strokes_svg.empty())
     writeTextFileAtomically((partial / "strokes.svg").string(), context.strokes_svg);

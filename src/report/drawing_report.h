@@ -23,6 +23,9 @@ namespace baxter {
 // search did not find them (found false), every dot-like blob it found
 // (red), under a line saying which. Empty when there is no picture.
 cv::Mat dotSearchPicture(const SheetEstimate& sheet, bool found);
+// The places of a sheet search side by side: each one's last picture with
+// what was found in it, named by the camera's move.
+cv::Mat sheetSearchPicture(const std::vector<SheetSearchPlace>& places);
 
 // Writes the pictures that exist (expected.png, planned.png, drawn.png,
 // drawn_front_view.png, camera_before.png, camera_after.png,

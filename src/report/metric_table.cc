@@ -388,7 +388,15 @@ std::vector<MetricInfo> buildTable() {
       Row("max_joint_torque_nm", "N·m", "largest commanded joint torque").lower().bound(),
       Row("max_measured_effort_nm", "N·m", "largest measured joint effort"),
       Row("sheet_residual_px", "px", "reprojection residual of the sheet estimate").lower(),
+      Row("sheet_search_places", "",
+          "places the left arm moved the hand camera to because the initial pose did not show the four dots "
+          "(session.sheet_search; 0: it did)")
+          .lower()
+          .bound(),
       // The final picture, the camera's view of the drawing.
+      Row("final_picture_search_place", "",
+          "the place of the sheet search (from 1) the close final picture was taken from because the close "
+          "pose did not show the four dots; 0: it did"),
       Row("final_picture_pose", "",
           "where the hand camera took the final picture: close (straight over the sheet, "
           "session.final_picture) "

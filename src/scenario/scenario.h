@@ -18,6 +18,7 @@
 #include "planning/stroke_plan.h"
 #include "planning/stroke_timing.h"
 #include "session/final_picture.h"
+#include "session/sheet_search.h"
 
 namespace baxter {
 
@@ -138,6 +139,7 @@ struct DrawingSetup {
   std::string initial_pose = "drawing_ready";  // from models/poses.yaml
   double control_period = 0.002;               // s, the control tick (500 Hz)
   FinalPictureConfig final_picture;            // the picture that judges the drawing
+  SheetSearchConfig sheet_search;              // where else the camera looks for the dots
 
   // The session's own fields (the scenario's "session" section).
   template <class Archive>
@@ -145,6 +147,7 @@ struct DrawingSetup {
     a.text("initial_pose", initial_pose);
     a.number("control_period", control_period, 0.001, 0.02);
     a.object("final_picture", final_picture);
+    a.object("sheet_search", sheet_search);
   }
 };
 

@@ -77,6 +77,7 @@ SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses) 
   SessionConfig config;
   config.initial_pose = poses.get(setup.initial_pose);
   config.final_picture = setup.final_picture;
+  config.sheet_search = setup.sheet_search;
   if (poses.has("final_picture")) config.final_picture_seed = poses.get("final_picture").left;
   config.sheet = setup.sheet;
   config.front_view = frontViewOf(config.sheet);

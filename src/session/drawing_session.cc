@@ -1,6 +1,7 @@
 #include "session/drawing_session.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -153,6 +154,63 @@ void DrawingSession::moveLeftArmTo(const JointVector& target) {
   moveArm(robot_, ArmSide::kLeft, target, move);
 }
 
+SheetEstimate DrawingSession::findSheet(SessionResult& result,
+                                        const std::function<void(const SessionProgress&)>& progress) {
+  const std::vector<Eigen::Isometry3d> moves = sheetSearchMoves(config_.sheet_search);
+  if (moves.empty()) return estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+  SheetSearchPlace initial;
+  try {
+    return estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+  } catch (const SheetNotFound& not_found) {
+    initial.outcome = not_found.what();
+    initial.seen = not_found.seen;
+  }
+  result.sheet_search.push_back(std::move(initial));
+  RobotState state;
+  readChecked(state);
+  const JointVector q0 = state.left.position;
+  const Eigen::Isometry3d rMc0 = camera_chain_.tipPose(q0);
+  SheetEstimationConfig at_place = config_.sheet_estimation;
+  at_place.max_frames = std::max(config_.sheet_search.pictures_per_place, at_place.frames_to_refine);
+  int looked_from = 0;
+  for (size_t i = 0; i < moves.size(); ++i) {
+    if (progress) progress({"sheet search", static_cast<double>(i) / moves.size(), robot_.time()});
+    SheetSearchPlace place;
+    place.move = moves[i];
+    PoseTarget camera;
+    camera.pose = rMc0 * moves[i];
+    const PoseSolution solution = solvePose(camera_chain_, camera, q0);
+    if (!solution.converged) {
+      place.reached = false;
+      place.outcome = "out of the left arm's reach";
+      result.sheet_search.push_back(std::move(place));
+      continue;
+    }
+    moveLeftArmTo(solution.q);
+    ++looked_from;
+    try {
+      SheetEstimate found = estimateSheetPose(robot_, camera_chain_, config_.sheet, at_place);
+      place.found = true;
+      place.outcome = "the four dots found";
+      place.seen = found;
+      result.sheet_search.push_back(std::move(place));
+      // rMo is in the robot's frame: the arm's way back changes nothing.
+      moveLeftArmTo(config_.initial_pose.left);
+      return found;
+    } catch (const SheetNotFound& not_found) {
+      place.outcome = not_found.what();
+      place.seen = not_found.seen;
+      result.sheet_search.push_back(std::move(place));
+    }
+  }
+  moveLeftArmTo(config_.initial_pose.left);
+  const SheetSearchPlace& first = result.sheet_search.front();
+  throw SheetNotFound(first.outcome + "; nor from " + std::to_string(looked_from) +
+                          " other places of the search (" + std::to_string(moves.size() - looked_from) +
+                          " out of the left arm's reach)",
+                      first.seen);
+}
+
 bool DrawingSession::takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResult& result,
                                       const std::function<void(const SessionProgress&)>& progress) {
   const FinalPictureConfig& wanted = config_.final_picture;
@@ -181,6 +239,27 @@ bool DrawingSession::takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResul
       try {
         robot_.setLeftHandCameraResolution(wanted.width(), wanted.height());
         got = robot_.grabLeftHandImage(result.camera_after);
+        // A close picture without the four dots (a part of the hand in the
+        // view, say) judges nothing: the search's moves from the close pose.
+        std::array<Eigen::Vector2d, 4> dots;
+        if (got && !findDotsAtAnySize(result.camera_after.image, config_.sheet_estimation.dots, dots)) {
+          const Eigen::Isometry3d rMc_close = camera_chain_.tipPose(close.q);
+          const std::vector<Eigen::Isometry3d> moves = sheetSearchMoves(config_.sheet_search);
+          for (size_t i = 0; i < moves.size(); ++i) {
+            PoseTarget place;
+            place.pose = rMc_close * moves[i];
+            const PoseSolution there = solvePose(camera_chain_, place, close.q);
+            if (!there.converged) continue;
+            moveLeftArmTo(there.q);
+            CameraFrame picture;
+            if (robot_.grabLeftHandImage(picture) &&
+                findDotsAtAnySize(picture.image, config_.sheet_estimation.dots, dots)) {
+              result.camera_after = picture;
+              result.final_picture_search_place = static_cast<int>(i) + 1;
+              break;
+            }
+          }
+        }
         robot_.setLeftHandCameraResolution(drawing_window.width, drawing_window.height);
       } catch (const RobotFault&) {
         throw;
@@ -266,7 +345,7 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     // 2-3. The sheet from the hand camera.
     if (progress) progress({"sheet estimation", 0.0, robot_.time()});
     try {
-      result.sheet = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+      result.sheet = findSheet(result, progress);
     } catch (const SheetNotFound& not_found) {
       result.sheet = not_found.seen;
       result.camera_before = result.sheet.last_frame;
@@ -485,7 +564,9 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
   // picture taken where the estimate's were, the sheet has not moved since.
   std::array<Eigen::Vector2d, 4> dots;
   if (!findDotsAtAnySize(result.camera_after.image, config.sheet_estimation.dots, dots)) {
-    const bool same_view = result.final_picture_pose != "close" &&
+    // (The sheet found from a place of the search: its dots' pixels are
+    // not those of a picture from the initial pose.)
+    const bool same_view = result.final_picture_pose != "close" && result.sheet_search.empty() &&
                            result.camera_after.image.size() == result.camera_before.image.size();
     if (!same_view) return;
     dots = result.sheet.dot_pixels;

@@ -20,6 +20,7 @@
 #include "planning/input_reference.h"
 #include "planning/pen_trajectory.h"
 #include "session/final_picture.h"
+#include "session/sheet_search.h"
 #include "vision/sheet_estimation.h"
 
 namespace baxter {
@@ -32,7 +33,8 @@ struct SessionConfig {
   JointVector final_picture_seed = JointVector::Zero();
   SheetConfig sheet;  // the sheet's layout (dots) as the robot knows it
   SheetEstimationConfig sheet_estimation;
-  FrontView front_view;  // the sheet's drawing zone (frontViewOf)
+  SheetSearchConfig sheet_search;  // where else the camera looks when the dots are not all seen
+  FrontView front_view;            // the sheet's drawing zone (frontViewOf)
   // The same zone for the twin's true ink, finer than the camera sees it.
   double truth_px_per_mm = 4.0;
   StrokeBreakConfig breaks;  // how breaks, corners and overshoot are looked for
@@ -119,6 +121,17 @@ inline const char* failureName(SessionFailure failure) {
   return "";
 }
 
+// One place the hand camera looked for the sheet from (SheetSearchConfig).
+struct SheetSearchPlace {
+  // The camera's move from the initial pose, in the camera's frame
+  // (sheetSearchMoves); the identity for the initial pose.
+  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+  bool reached = true;  // false: out of the left arm's reach, not looked from
+  bool found = false;   // the four dots, from here
+  std::string outcome;  // what the search saw (SheetNotFound's message)
+  SheetEstimate seen;   // its last picture and what was found in it
+};
+
 struct SessionResult {
   bool completed = false;  // false: stopped early, see stop_reason
   std::string stop_reason;
@@ -133,6 +146,9 @@ struct SessionResult {
   // when none did.
   int interrupted_by = 0;
   SheetEstimate sheet;
+  // The places the camera looked from when the initial pose did not show
+  // the four dots, the initial pose first; empty when it did.
+  std::vector<SheetSearchPlace> sheet_search;
   CameraFrame camera_before;
   CameraFrame camera_after;
   // Where camera_after was taken: "close" (FinalPictureConfig's pose and
@@ -140,6 +156,10 @@ struct SessionResult {
   // when the close pose was wanted and could not be used.
   std::string final_picture_pose;
   std::string final_picture_note;
+  // The place of the sheet search (sheetSearchMoves from the close pose,
+  // from 1) the close picture was taken from when the close pose itself
+  // did not show the four dots; 0 when it did or none did.
+  int final_picture_search_place = 0;
   // The paper one pixel of camera_after covers at the sheet's dots, mm
   // (evaluate(); 0: the dots were not found).
   double final_picture_mm_per_px = 0.0;
@@ -202,6 +222,14 @@ class DrawingSession {
   // With the twin's truth, its true ink is judged too.
   static void evaluate(SessionResult& result, const PenTrajectory& trajectory, const SessionConfig& config,
                        const SimulationTruth* truth = nullptr);
+
+  // Steps 2-3 with the search (SheetSearchConfig), the arms where step 1
+  // left them: the estimate from the left arm's pose, or from the first
+  // place of the search that shows the four dots (the left arm back at the
+  // initial pose afterwards). Throws SheetNotFound with the initial pose's
+  // pictures; result.sheet_search keeps every place's.
+  SheetEstimate findSheet(SessionResult& result,
+                          const std::function<void(const SessionProgress&)>& progress = {});
 
   // The first sample of the trajectory that the right arm cannot reach with
   // the pen perpendicular to the sheet, as a message; empty when all can.
