@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "io/time_limited.h"
 #include "model/model_files.h"
 #include "offscreen_renderer.h"
 
@@ -13,9 +14,8 @@ TwinScene::TwinScene(TwinSceneOptions options) : options_(std::move(options)) {
   if (options_.urdf_path.empty()) options_.urdf_path = defaultUrdfPath();
   if (options_.poses_path.empty()) options_.poses_path = defaultPosesPath();
   // The poses first: their YAML is parsed in a forked child under a time
-  // limit (io/time_limited.h), and a fork while the renderer's thread is in
-  // the allocator leaves the child that thread's locks (AddressSanitizer's
-  // allocator is not reset at a fork: the child hung in CI).
+  // limit (io/time_limited.h), which waits while the renderer's thread
+  // makes its context (ForkQuiet).
   poses_ = JointPoses::load(options_.poses_path);
   if (options_.background_renderer) startRenderer();
   robot_ = RobotModel::fromUrdfFile(options_.urdf_path);
@@ -155,9 +155,15 @@ void TwinScene::startRenderer() {
   const auto [width, height] = paperTextureSize(options_.mjcf);
   renderer_job_ = std::async(
       std::launch::async, [start = renderer_start_.get_future(), paper = cv::Size(width, height)]() mutable {
-        auto renderer = std::make_unique<OffscreenRenderer>(paper);
-        // Throws (broken promise) when the scene could not be built.
+        std::unique_ptr<OffscreenRenderer> renderer;
+        {
+          const ForkQuiet busy;  // allocating throughout (io/time_limited.h)
+          renderer = std::make_unique<OffscreenRenderer>(paper);
+        }
+        // Throws (broken promise) when the scene could not be built. (No
+        // ForkQuiet held here: the scene may fork before it hands over.)
         const std::unique_ptr<RendererStart> s = start.get();
+        const ForkQuiet busy;
         const mjModel* m = s->model.get();
         renderer->makeContext(m, s->region_textures);
         // The pictures are thrown away: drawing them has the software renderer

@@ -7,6 +7,8 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <atomic>
+#include <chrono>
 #include <future>
 #include <thread>
 
@@ -312,6 +314,30 @@ TEST_F(ReliabilityTest, AStopRequestReachesTheChildOnce) {
   EXPECT_EQ(interruptExitStatus(SIGTERM), 143);
   EXPECT_EQ(interruptExitStatus(SIGINT), 130);
   clearInterruptForTests();
+}
+
+// A thread that allocates throughout (the twin's renderer) holds a
+// ForkQuiet: the fork waits for it, so that the child never inherits a lock
+// that thread held (AddressSanitizer's allocator hung children in CI).
+TEST_F(ReliabilityTest, TimeLimitedWorkForksOnlyWhenNoThreadIsBusy) {
+  std::atomic<bool> released{false};
+  std::promise<void> holding;
+  std::thread busy([&] {
+    const ForkQuiet quiet;
+    holding.set_value();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    released = true;  // before the lock is let go
+  });
+  holding.get_future().wait();
+  // The child's memory is the caller's at the fork: released only if the
+  // fork came after the busy thread let go.
+  const TimeLimitedOutcome outcome = runTimeLimited(
+      [&] {
+        if (!released) _exit(5);
+      },
+      TimeLimits{});
+  busy.join();
+  EXPECT_EQ(outcome.kind, TimeLimitedOutcome::Kind::kFinished) << outcome.describe();
 }
 
 TEST_F(ReliabilityTest, TimeLimitedWorkAlwaysEnds) {

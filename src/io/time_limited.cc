@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <new>
 #include <sstream>
 
@@ -23,6 +24,11 @@ namespace baxter {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::shared_mutex& forkQuietMutex() {
+  static std::shared_mutex mutex;
+  return mutex;
+}
 
 // What the child writes to the pipe before it exits.
 constexpr char kReturned = 'F';
@@ -101,6 +107,8 @@ double seconds(const struct timeval& t) { return static_cast<double>(t.tv_sec) +
 
 }  // namespace
 
+ForkQuiet::ForkQuiet() : lock_(forkQuietMutex()) {}
+
 std::string TimeLimitedOutcome::describe() const {
   std::ostringstream text;
   switch (kind) {
@@ -138,7 +146,10 @@ TimeLimitedOutcome runTimeLimited(const std::function<void()>& work, const TimeL
   }
   const pid_t parent = getpid();
   const auto start = Clock::now();
+  std::unique_lock<std::shared_mutex> no_busy_thread(forkQuietMutex());
   const pid_t pid = fork();
+  // The child never unlocks its copy (it ends with _exit) and never takes it.
+  if (pid != 0) no_busy_thread.unlock();
   if (pid < 0) {
     outcome.error = errno;
     close(channel[0]);

@@ -12,13 +12,34 @@
 // say) could still leave the child blocked; the wall-clock limit then ends
 // it and the caller is told the work did not finish: the guard fails safe,
 // never by blocking the caller.
+//
+// AddressSanitizer's allocator (GCC 12) is not made safe across fork: a
+// thread in it at the instant of the fork leaves the child blocked on its
+// lock, and work that was never hostile is reported as not finished. A
+// thread that spends long stretches allocating (the twin's background
+// renderer) holds a ForkQuiet meanwhile, and runTimeLimited forks only when
+// none is held.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <shared_mutex>
 #include <string>
 
 namespace baxter {
+
+// Held by a thread over work that allocates heavily; runTimeLimited waits
+// for every holder before it forks. Not to be held while waiting for
+// something a runTimeLimited caller may have to do first.
+class ForkQuiet {
+ public:
+  ForkQuiet();
+  ForkQuiet(const ForkQuiet&) = delete;
+  ForkQuiet& operator=(const ForkQuiet&) = delete;
+
+ private:
+  std::shared_lock<std::shared_mutex> lock_;
+};
 
 struct TimeLimits {
   // Processor time the child may use (RLIMIT_CPU, whole seconds, rounded
