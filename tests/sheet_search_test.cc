@@ -117,5 +117,29 @@ TEST(SheetSearch, ACameraMountedOffAlongItsAxisFindsTheSheetFromMinus30ToPlus40M
   }
 }
 
+// The close final picture from a camera 30 mm behind its believed place
+// does not show the four dots either (the hand covers them): the search's
+// moves from the close pose find a picture that does, and the drawing is
+// judged from it.
+TEST(SheetSearch, TheCloseFinalPictureIsSearchedForTooWhenItsPoseDoesNotShowTheDots) {
+  Scenario scenario =
+      loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/circle_mark_impedance.yaml");
+  scenario.twin.perturbations.camera_offset_mm = Eigen::Vector3d(0, 0, -30);
+  MujocoTwin twin(scenario.twin);
+  DrawingRunSetup setup;
+  setup.robot = &twin;
+  setup.model = &twin.scene().robot();
+  setup.poses = &twin.scene().poses();
+  setup.truth = &twin;
+  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
+  EXPECT_GE(run.metrics.value("sheet_search_places", 0), 1);
+  EXPECT_EQ(run.metrics.value("final_picture_pose", std::string()), "close");
+  EXPECT_GE(run.metrics.value("final_picture_search_place", 0), 1);
+  EXPECT_EQ(run.session.camera_after.image.cols, 1280);
+  // Judged from it: the dots were found in it.
+  EXPECT_GT(run.metrics.value("final_picture_mm_per_px", 0.0), 0.0);
+  EXPECT_FALSE(run.session.drawn.ink.empty());
+}
+
 }  // namespace
 }  // namespace baxter
