@@ -10,6 +10,7 @@
 #include "mujoco_twin.h"
 #include "scenario/scenario.h"
 #include "session/drawing_run.h"
+#include "twin_motion.h"
 
 namespace baxter {
 namespace {
@@ -46,16 +47,7 @@ class RecordingBackend : public RobotBackend {
   double ratio_ = -1.0;  // none set yet
 };
 
-// A drawing run on the twin through robot (the twin itself or a backend
-// in front of it), with the twin's model, poses and truth.
-DrawingRunSetup twinSetup(RobotBackend& robot, MujocoTwin& twin) {
-  DrawingRunSetup setup;
-  setup.robot = &robot;
-  setup.model = &twin.scene().robot();
-  setup.poses = &twin.scene().poses();
-  setup.truth = &twin;
-  return setup;
-}
+using test::twinSetup;
 
 TEST(DrawingRun, TheScenariosSpeedRatioIsWhatThePositionControlledRobotReceives) {
   Scenario scenario =

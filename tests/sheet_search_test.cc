@@ -10,6 +10,7 @@
 #include "scenario/scenario.h"
 #include "session/drawing_run.h"
 #include "session/sheet_search.h"
+#include "twin_motion.h"
 
 namespace baxter {
 namespace {
@@ -126,12 +127,7 @@ TEST(SheetSearch, TheCloseFinalPictureIsSearchedForTooWhenItsPoseDoesNotShowTheD
       loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/circle_mark_impedance.yaml");
   scenario.twin.perturbations.camera_offset_mm = Eigen::Vector3d(0, 0, -30);
   MujocoTwin twin(scenario.twin);
-  DrawingRunSetup setup;
-  setup.robot = &twin;
-  setup.model = &twin.scene().robot();
-  setup.poses = &twin.scene().poses();
-  setup.truth = &twin;
-  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), setup);
+  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), test::twinSetup(twin, twin));
   EXPECT_GE(run.metrics.value("sheet_search_places", 0), 1);
   EXPECT_EQ(run.metrics.value("final_picture_pose", std::string()), "close");
   EXPECT_GE(run.metrics.value("final_picture_search_place", 0), 1);

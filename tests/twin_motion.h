@@ -1,14 +1,27 @@
 // Test helpers that move the twin's arms: joint-space moves in position
-// mode, and pen placement over the sheet from the twin's ground truth.
+// mode, pen placement over the sheet from the twin's ground truth, and a
+// drawing run on the twin.
 #pragma once
 
 #include <functional>
 
 #include "control/joint_move.h"
 #include "mujoco_twin.h"
+#include "session/drawing_run.h"
 #include "vision/pose_solver.h"
 
 namespace baxter::test {
+
+// A drawing run on the twin through robot (the twin itself or a backend
+// in front of it), with the twin's model, poses and truth.
+inline DrawingRunSetup twinSetup(RobotBackend& robot, MujocoTwin& twin) {
+  DrawingRunSetup setup;
+  setup.robot = &robot;
+  setup.model = &twin.scene().robot();
+  setup.poses = &twin.scene().poses();
+  setup.truth = &twin;
+  return setup;
+}
 
 // Joint positions that put the right pen tip at a sheet point, height_m
 // above the paper (negative: below it), the pen perpendicular to the sheet.

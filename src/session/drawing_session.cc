@@ -154,59 +154,68 @@ void DrawingSession::moveLeftArmTo(const JointVector& target) {
   moveArm(robot_, ArmSide::kLeft, target, move);
 }
 
+int DrawingSession::lookFromSearchPlaces(
+    const JointVector& from, const std::function<bool(const Eigen::Isometry3d& move, bool reached)>& look) {
+  const Eigen::Isometry3d rMc = camera_chain_.tipPose(from);
+  const std::vector<Eigen::Isometry3d> moves = sheetSearchMoves(config_.sheet_search);
+  for (size_t i = 0; i < moves.size(); ++i) {
+    PoseTarget camera;
+    camera.pose = rMc * moves[i];
+    const PoseSolution there = solvePose(camera_chain_, camera, from);
+    if (there.converged) moveLeftArmTo(there.q);
+    if (look(moves[i], there.converged)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 SheetEstimate DrawingSession::findSheet(SessionResult& result,
                                         const std::function<void(const SessionProgress&)>& progress) {
-  const std::vector<Eigen::Isometry3d> moves = sheetSearchMoves(config_.sheet_search);
-  if (moves.empty()) return estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+  const size_t places = sheetSearchMoves(config_.sheet_search).size();
   SheetSearchPlace initial;
   try {
     return estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
   } catch (const SheetNotFound& not_found) {
+    if (places == 0) throw;
     initial.outcome = not_found.what();
     initial.seen = not_found.seen;
   }
   result.sheet_search.push_back(std::move(initial));
   RobotState state;
   readChecked(state);
-  const JointVector q0 = state.left.position;
-  const Eigen::Isometry3d rMc0 = camera_chain_.tipPose(q0);
   SheetEstimationConfig at_place = config_.sheet_estimation;
   at_place.max_frames = std::max(config_.sheet_search.pictures_per_place, at_place.frames_to_refine);
-  int looked_from = 0;
-  for (size_t i = 0; i < moves.size(); ++i) {
-    if (progress) progress({"sheet search", static_cast<double>(i) / moves.size(), robot_.time()});
-    SheetSearchPlace place;
-    place.move = moves[i];
-    PoseTarget camera;
-    camera.pose = rMc0 * moves[i];
-    const PoseSolution solution = solvePose(camera_chain_, camera, q0);
-    if (!solution.converged) {
-      place.reached = false;
+  SheetEstimate found;
+  const int at = lookFromSearchPlaces(state.left.position, [&](const Eigen::Isometry3d& move, bool reached) {
+    if (progress)
+      progress({"sheet search", static_cast<double>(result.sheet_search.size() - 1) / places, robot_.time()});
+    SheetSearchPlace& place = result.sheet_search.emplace_back();
+    place.move = move;
+    place.reached = reached;
+    if (!reached) {
       place.outcome = "out of the left arm's reach";
-      result.sheet_search.push_back(std::move(place));
-      continue;
+      return false;
     }
-    moveLeftArmTo(solution.q);
-    ++looked_from;
     try {
-      SheetEstimate found = estimateSheetPose(robot_, camera_chain_, config_.sheet, at_place);
+      found = estimateSheetPose(robot_, camera_chain_, config_.sheet, at_place);
       place.found = true;
       place.outcome = "the four dots found";
       place.seen = found;
-      result.sheet_search.push_back(std::move(place));
-      // rMo is in the robot's frame: the arm's way back changes nothing.
-      moveLeftArmTo(config_.initial_pose.left);
-      return found;
+      return true;
     } catch (const SheetNotFound& not_found) {
       place.outcome = not_found.what();
       place.seen = not_found.seen;
-      result.sheet_search.push_back(std::move(place));
+      return false;
     }
-  }
+  });
+  // rMo is in the robot's frame: the arm's way back changes nothing.
   moveLeftArmTo(config_.initial_pose.left);
+  if (at >= 0) return found;
+  const auto looked_from =
+      static_cast<size_t>(std::count_if(result.sheet_search.begin() + 1, result.sheet_search.end(),
+                                        [](const SheetSearchPlace& place) { return place.reached; }));
   const SheetSearchPlace& first = result.sheet_search.front();
   throw SheetNotFound(first.outcome + "; nor from " + std::to_string(looked_from) +
-                          " other places of the search (" + std::to_string(moves.size() - looked_from) +
+                          " other places of the search (" + std::to_string(places - looked_from) +
                           " out of the left arm's reach)",
                       first.seen);
 }
@@ -243,22 +252,15 @@ bool DrawingSession::takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResul
         // view, say) judges nothing: the search's moves from the close pose.
         std::array<Eigen::Vector2d, 4> dots;
         if (got && !findDotsAtAnySize(result.camera_after.image, config_.sheet_estimation.dots, dots)) {
-          const Eigen::Isometry3d rMc_close = camera_chain_.tipPose(close.q);
-          const std::vector<Eigen::Isometry3d> moves = sheetSearchMoves(config_.sheet_search);
-          for (size_t i = 0; i < moves.size(); ++i) {
-            PoseTarget place;
-            place.pose = rMc_close * moves[i];
-            const PoseSolution there = solvePose(camera_chain_, place, close.q);
-            if (!there.converged) continue;
-            moveLeftArmTo(there.q);
+          const int at = lookFromSearchPlaces(close.q, [&](const Eigen::Isometry3d&, bool reached) {
             CameraFrame picture;
-            if (robot_.grabLeftHandImage(picture) &&
-                findDotsAtAnySize(picture.image, config_.sheet_estimation.dots, dots)) {
-              result.camera_after = picture;
-              result.final_picture_search_place = static_cast<int>(i) + 1;
-              break;
-            }
-          }
+            if (!reached || !robot_.grabLeftHandImage(picture) ||
+                !findDotsAtAnySize(picture.image, config_.sheet_estimation.dots, dots))
+              return false;
+            result.camera_after = picture;
+            return true;
+          });
+          result.final_picture_search_place = at + 1;
         }
         robot_.setLeftHandCameraResolution(drawing_window.width, drawing_window.height);
       } catch (const RobotFault&) {

@@ -240,6 +240,13 @@ class DrawingSession {
                       const std::string& phase);
   void hold(double seconds);
   void moveLeftArmTo(const JointVector& target);
+  // Moves the hand camera to each place of the sheet search in turn
+  // (sheetSearchMoves, from the camera where the left arm's joints `from`
+  // put it) and calls look there, or with reached false for a place out of
+  // the arm's reach, until look returns true; returns that place's index,
+  // -1 when none did. The arm stays at the last place.
+  int lookFromSearchPlaces(const JointVector& from,
+                           const std::function<bool(const Eigen::Isometry3d& move, bool reached)>& look);
   // Step 6: the final picture (FinalPictureConfig), the left arm back at the
   // initial pose afterwards; false when the camera gave none.
   bool takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResult& result,
