@@ -156,6 +156,20 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
   nlohmann::json candidates = nlohmann::json::array();
   for (const Eigen::Vector2d& p : result.sheet.dot_candidates) candidates.push_back({p.x(), p.y()});
   outcome["dot_candidates"] = candidates;
+  // How the sheet was had and, when it was touched, the estimate before the
+  // touch and the contacts.
+  outcome["sheet_method"] = result.sheet_method;
+  outcome["touch_time_s"] = result.touch_time_s;
+  if (result.touched) {
+    std::vector<double> before;
+    appendPose(before, result.sheet_before_touch);
+    outcome["sheet_before_touch"] = before;
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const Eigen::Vector3d& c : result.touch_contacts) contacts.push_back({c.x(), c.y(), c.z()});
+    outcome["touch_contacts"] = contacts;
+    outcome["touch_forces"] = result.touch_forces;
+    outcome["touch_points"] = result.touch_points;
+  }
   std_msgs::String text;
   text.data = outcome.dump();
   bag.write(kRecordedOutcomeTopic, time, text);
@@ -259,14 +273,41 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
       record.result.stop_reason = o.value("stop_reason", std::string());
       record.result.robot_fault = o.value("robot_fault", false);
       const std::string failure = o.value("failure", std::string());
-      for (SessionFailure f :
-           {SessionFailure::kSheetNotFound, SessionFailure::kOutOfReach, SessionFailure::kNoFinalPicture}) {
+      for (SessionFailure f : kSessionFailures) {
         if (failure == failureName(f)) record.result.failure = f;
       }
       if (o.contains("dot_candidates") && o["dot_candidates"].is_array()) {
         for (const nlohmann::json& p : o["dot_candidates"]) {
           if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
             record.result.sheet.dot_candidates.emplace_back(p[0].get<double>(), p[1].get<double>());
+        }
+      }
+      record.result.sheet_method = o.value("sheet_method", std::string("visual"));
+      record.result.touch_time_s = o.value("touch_time_s", 0.0);
+      const auto numbers = [&](const char* key, size_t count) {
+        std::vector<double> values;
+        if (!o.contains(key) || !o[key].is_array()) return values;
+        for (const nlohmann::json& v : o[key]) {
+          if (v.is_number()) values.push_back(v.get<double>());
+          if (v.is_array())
+            for (const nlohmann::json& x : v)
+              if (x.is_number()) values.push_back(x.get<double>());
+        }
+        if (values.size() != count) values.clear();
+        return values;
+      };
+      const std::vector<double> before = numbers("sheet_before_touch", 16);
+      const std::vector<double> contacts = numbers("touch_contacts", 9);
+      const std::vector<double> forces = numbers("touch_forces", 3);
+      if (!before.empty() && !contacts.empty() && !forces.empty()) {
+        record.result.touched = true;
+        record.result.touch_points = o.value("touch_points", std::string());
+        size_t at = 0;
+        record.result.sheet_before_touch = readPose(before, at);
+        for (int i = 0; i < 3; ++i) {
+          record.result.touch_contacts[i] =
+              Eigen::Vector3d(contacts[3 * i], contacts[3 * i + 1], contacts[3 * i + 2]);
+          record.result.touch_forces[i] = forces[i];
         }
       }
       record.result.drawing_time_s = o.value("drawing_time_s", 0.0);

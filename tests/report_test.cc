@@ -385,8 +385,7 @@ TEST(FailedRunReport, TheFailureNamesEachWayARunEndsShortOfAPass) {
   EXPECT_EQ(failureOf(session, {}), "interrupted");
   session.failure = SessionFailure::kOutOfReach;
   EXPECT_EQ(failureOf(session, {}), "out_of_reach");
-  for (SessionFailure failure :
-       {SessionFailure::kSheetNotFound, SessionFailure::kOutOfReach, SessionFailure::kNoFinalPicture}) {
+  for (SessionFailure failure : kSessionFailures) {
     const MetricInfo* info = findMetric("failure");
     ASSERT_NE(info, nullptr);
     EXPECT_NE(std::string(info->meaning).find(failureName(failure)), std::string::npos)

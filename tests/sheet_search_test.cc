@@ -126,6 +126,10 @@ TEST(SheetSearch, TheCloseFinalPictureIsSearchedForTooWhenItsPoseDoesNotShowTheD
   Scenario scenario =
       loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/circle_mark_impedance.yaml");
   scenario.twin.perturbations.camera_offset_mm = Eigen::Vector3d(0, 0, -30);
+  // The camera's sheet, 30 mm off along its axis: the close pose over it
+  // is where the hand covers the dots (the touched sheet would put the
+  // camera elsewhere).
+  scenario.sheet_estimate.method = SheetEstimateMethod::kVisual;
   MujocoTwin twin(scenario.twin);
   const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), test::twinSetup(twin, twin));
   EXPECT_GE(run.metrics.value("sheet_search_places", 0), 1);

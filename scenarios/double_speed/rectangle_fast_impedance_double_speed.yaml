@@ -19,3 +19,6 @@ bounds:
   truth_chamfer_mm: {max: 1.0}
   pen_force_in_band_fraction_truth: {min: 0.85}
   max_pen_force_n: {max: 20}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

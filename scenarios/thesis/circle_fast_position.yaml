@@ -30,3 +30,6 @@ bounds:
   longest_over_force_limit_s: {max: 0.05}
   # The force estimate against the truth.
   pen_force_estimate_rms_error_n: {max: 1.0}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

@@ -32,3 +32,6 @@ bounds:
   # The pen waits above each stroke until the swing has died, never
   # running into the 2 s timeout.
   settle_timeouts: {max: 0}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

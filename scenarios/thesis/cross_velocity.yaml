@@ -41,3 +41,6 @@ bounds:
   truth_landing_missing_mm: {max: 0.5}
   # Every controller: the true pen force a felt tip survives.
   max_pen_force_n: {max: 20}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

@@ -45,3 +45,6 @@ bounds:
   # The thesis's phenomenon: corners rounded at 0.1 m/s (0.47 mm from the
   # drawn corner to the ink at this seed; 0 without the velocity lag).
   truth_corner_distance_mean_mm: {min: 0.3}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

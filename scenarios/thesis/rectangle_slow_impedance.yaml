@@ -37,3 +37,6 @@ bounds:
   longest_over_force_limit_s: {max: 0.05}
   # Landing without a gap: the true ink starts at each stroke's first point.
   truth_landing_missing_mm: {max: 0.5}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

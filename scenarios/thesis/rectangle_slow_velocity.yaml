@@ -44,3 +44,6 @@ bounds:
   max_pen_force_n: {max: 20}
   # ... and much less at 0.05 m/s (0 at this seed).
   truth_corner_distance_mean_mm: {max: 0.2}
+session:
+  # The thesis's own sheet estimate: the hand camera's, untouched.
+  sheet_estimate: {method: visual}

@@ -147,8 +147,11 @@ struct PositionControllerConfig {
   double speed_ratio = 1.0;
   // m, how far below the estimated sheet the pen's target goes while it
   // draws: the arm's series elastic joints turn the depth into the pen's
-  // force (no force loop), and the depth covers the estimate's error.
-  double press_depth = 0.0015;
+  // force (no force loop), and the depth covers the estimate's error. With
+  // the touched sheet (session.sheet_estimate visual_then_touch, within
+  // 0.1 mm of the paper) the thesis's position drawings press with 4-6 N at
+  // 1.3 mm, 10 N at 1.5 mm and 3 N at 1.1 mm: the force is that steep.
+  double press_depth = 0.0013;
   // s, the time the target takes to go down to that depth at a stroke's
   // start (and back up at its end).
   double press_ramp_time = 0.2;

@@ -218,12 +218,31 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
       if (metric.from_drawn_picture) m[metric.name] = nullptr;
     }
   }
+  m["sheet_estimate"] = result.sheet_method;
+  m["touch_time_s"] = result.touch_time_s;
+  if (result.touched) {
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const Eigen::Vector3d& c : result.touch_contacts)
+      contacts.push_back({c.x() * 1000, c.y() * 1000, c.z() * 1000});
+    m["touch_contacts_mm"] = contacts;
+    m["touch_forces_n"] = result.touch_forces;
+    m["touch_points"] = result.touch_points;
+  }
   if (context.have_truth) {
     const Eigen::Isometry3d& truth = context.true_rMo;
-    const Eigen::Isometry3d& estimate = result.sheet.rMo;
-    m["plane_position_error_mm"] = (estimate.translation() - truth.translation()).norm() * 1000;
-    const double cosine = std::min(1.0, std::abs(estimate.linear().col(2).dot(truth.linear().col(2))));
-    m["plane_normal_error_deg"] = std::acos(cosine) * 180 / M_PI;
+    auto judge = [&](const std::string& prefix, const Eigen::Isometry3d& estimate) {
+      m[prefix + "plane_position_error_mm"] = (estimate.translation() - truth.translation()).norm() * 1000;
+      const double into_paper = truth.linear().col(2).dot(estimate.translation() - truth.translation());
+      m[prefix + "plane_height_error_mm"] = std::abs(into_paper) * 1000;
+      m[prefix + "plane_height_offset_mm"] = into_paper * 1000;
+      const double cosine = std::min(1.0, std::abs(estimate.linear().col(2).dot(truth.linear().col(2))));
+      m[prefix + "plane_normal_error_deg"] = std::acos(cosine) * 180 / M_PI;
+      // The estimate's x axis against the true one, both in the true plane.
+      const Eigen::Vector3d x = truth.linear().transpose() * estimate.linear().col(0);
+      m[prefix + "plane_yaw_error_deg"] = std::abs(std::atan2(x.y(), x.x())) * 180 / M_PI;
+    };
+    judge("", result.sheet.rMo);
+    if (result.touched) judge("before_touch_", result.sheet_before_touch);
   }
   // Each controller's runs are judged around the force it presses with.
   const ForceBand band =

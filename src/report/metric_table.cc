@@ -55,8 +55,9 @@ std::vector<MetricInfo> buildTable() {
       Row("interrupt_signal", "", "the signal that stopped the run (only when one did)"),
       Row("passed", "", "completed and every bound met"),
       Row("failure", "",
-          "what failed (only when the run did not pass): sheet_not_found, out_of_reach, no_final_picture, "
-          "interrupted, robot_fault, safe_stop or bounds_missed; stop_reason or bounds_missed says why"),
+          "what failed (only when the run did not pass): sheet_not_found, sheet_not_touched, out_of_reach, "
+          "no_final_picture, interrupted, robot_fault, safe_stop or bounds_missed; stop_reason or "
+          "bounds_missed says why"),
       Row("bounds_missed", "", "the bounds the drawing missed, as text (only when it missed one)"),
       Row("backend", "", "the robot the drawing was made on"),
       // The drawing against the expected one.
@@ -334,6 +335,48 @@ std::vector<MetricInfo> buildTable() {
           .lower()
           .truth()
           .bound(),
+      Row("plane_height_error_mm", "mm",
+          "distance of the estimated sheet origin from the true sheet's plane, along the true normal")
+          .lower()
+          .truth()
+          .bound(),
+      Row("plane_height_offset_mm", "mm",
+          "plane_height_error_mm with its sign: positive when the estimated sheet is below (beyond) the true "
+          "paper's surface, negative when above it")
+          .truth(),
+      Row("before_touch_plane_height_offset_mm", "mm",
+          "plane_height_offset_mm of the estimate before the touch; only when the sheet was touched")
+          .truth(),
+      Row("plane_yaw_error_deg", "deg",
+          "angle between the estimated and the true sheet x axes (upper-left to upper-right dot) in the true "
+          "plane")
+          .lower()
+          .truth()
+          .bound(),
+      Row("sheet_estimate", "",
+          "how the sheet's pose was had (session.sheet_estimate.method): visual, touch, visual_then_touch or "
+          "given"),
+      Row("before_touch_plane_position_error_mm", "mm",
+          "plane_position_error_mm of the estimate before the touch (the camera's or the given one, as "
+          "believed); only when the sheet was touched")
+          .truth(),
+      Row("before_touch_plane_height_error_mm", "mm",
+          "plane_height_error_mm of the estimate before the touch; only when the sheet was touched")
+          .truth(),
+      Row("before_touch_plane_normal_error_deg", "deg",
+          "plane_normal_error_deg of the estimate before the touch; only when the sheet was touched")
+          .truth(),
+      Row("before_touch_plane_yaw_error_deg", "deg",
+          "plane_yaw_error_deg of the estimate before the touch; only when the sheet was touched")
+          .truth(),
+      Row("touch_time_s", "s", "robot time spent touching the three dots (0: no touch)").lower().bound(),
+      Row("touch_contacts_mm", "mm",
+          "the paper's surface where the pen touched its three points (touch_points), robot base frame "
+          "(session.sheet_estimate.touch.indentation_mm taken out)"),
+      Row("touch_forces_n", "N", "the pressing force estimate at each of the three contacts"),
+      Row("touch_points", "",
+          "what the pen touched: dots (the sheet's three dots) or drawing (three points of the drawing's "
+          "strokes, session.sheet_estimate.touch_points)"),
       // The pen force (the twin's true force, the estimate on the robot).
       Row("pen_force_band_n", "N",
           "[min, max], the band the pen force is judged against (the controller's own)"),

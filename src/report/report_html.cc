@@ -34,6 +34,7 @@ namespace {
 std::string failureHeading(const std::string& failure) {
   static const std::vector<std::pair<std::string, std::string>> kHeadings = {
       {"sheet_not_found", "the hand camera did not find the sheet's four dots; nothing was drawn"},
+      {"sheet_not_touched", "the pen found no paper under a dot it was to touch; nothing was drawn"},
       {"out_of_reach", "the drawing is out of the right arm's reach; nothing was drawn"},
       {"no_final_picture", "the hand camera gave no picture of the drawing; it could not be judged"},
       {"interrupted", "the run was interrupted"},

@@ -18,6 +18,7 @@
 #include "planning/stroke_plan.h"
 #include "planning/stroke_timing.h"
 #include "session/final_picture.h"
+#include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
 
 namespace baxter {
@@ -140,6 +141,7 @@ struct DrawingSetup {
   double control_period = 0.002;               // s, the control tick (500 Hz)
   FinalPictureConfig final_picture;            // the picture that judges the drawing
   SheetSearchConfig sheet_search;              // where else the camera looks for the dots
+  SheetEstimateChoice sheet_estimate;          // camera, touch, both or given
 
   // The session's own fields (the scenario's "session" section).
   template <class Archive>
@@ -148,6 +150,7 @@ struct DrawingSetup {
     a.number("control_period", control_period, 0.001, 0.02);
     a.object("final_picture", final_picture);
     a.object("sheet_search", sheet_search);
+    a.object("sheet_estimate", sheet_estimate);
   }
 };
 

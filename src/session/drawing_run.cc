@@ -78,6 +78,11 @@ SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses) 
   config.initial_pose = poses.get(setup.initial_pose);
   config.final_picture = setup.final_picture;
   config.sheet_search = setup.sheet_search;
+  config.sheet_estimate = setup.sheet_estimate;
+  // The touch controller with its own defaults: the drawing controller's
+  // settings (a lighter pressing force, say) are not the touch's.
+  config.touch_controller = ControllerConfig{};
+  config.touch_controller.type = setup.sheet_estimate.touch_controller;
   if (poses.has("final_picture")) config.final_picture_seed = poses.get("final_picture").left;
   config.sheet = setup.sheet;
   config.front_view = frontViewOf(config.sheet);
@@ -129,7 +134,8 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
   run.metrics["backend"] = setup.robot->description();
   if (run.session.failure == SessionFailure::kSheetNotFound) {
     // No estimate to judge: the truth's comparison would be with nothing.
-    for (const char* key : {"plane_position_error_mm", "plane_normal_error_deg", "sheet_residual_px"}) {
+    for (const char* key : {"plane_position_error_mm", "plane_normal_error_deg", "plane_height_error_mm",
+                            "plane_height_offset_mm", "plane_yaw_error_deg", "sheet_residual_px"}) {
       if (run.metrics.contains(key)) run.metrics[key] = nullptr;
     }
   }

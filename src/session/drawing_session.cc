@@ -7,14 +7,20 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/controller_factory.h"
 #include "control/joint_move.h"
 #include "evaluation/input_reference_image.h"
 #include "io/interrupt.h"
+#include "vision/haptic_sheet.h"
 #include "vision/pose_solver.h"
 
 namespace baxter {
 
 namespace {
+
+// m: the drawing's touch points must span at least this each way for a
+// plane (or, along one way only, for a line).
+constexpr double kTouchSpreadMin = 0.02;
 
 // A sample held until a condition has been met for a dwell time, for at
 // most a timeout, measured in robot time.
@@ -75,8 +81,63 @@ double paperPerPixelMm(const std::array<Eigen::Vector2d, 4>& dots, const SheetCo
   return sum / 4;
 }
 
+// Three points of the drawing's strokes (sheet frame, on the paper) spread as
+// far apart as they go: the one farthest from their centre, the one farthest
+// from it, and the one farthest from the line through both. False when the
+// first two are closer than kTouchSpreadMin (a drawing too small to touch
+// for a plane); `straight` when the third is closer than that to their line
+// (a drawing nearly straight, whose three points give no tilt across it).
+bool spreadDrawingPoints(const PenTrajectory& trajectory, std::array<Eigen::Vector3d, 3>& points,
+                         bool& straight) {
+  std::vector<Eigen::Vector2d> drawn;
+  for (const PenSample& sample : trajectory.samples)
+    if (sample.drawing) drawn.push_back(sample.position.head<2>());
+  if (drawn.size() < 3) return false;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : drawn) centre += p;
+  centre /= static_cast<double>(drawn.size());
+  auto farthest = [&](auto distance) {
+    return *std::max_element(
+        drawn.begin(), drawn.end(),
+        [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return distance(a) < distance(b); });
+  };
+  const Eigen::Vector2d a = farthest([&](const Eigen::Vector2d& p) { return (p - centre).norm(); });
+  const Eigen::Vector2d b = farthest([&](const Eigen::Vector2d& p) { return (p - a).norm(); });
+  if ((b - a).norm() < kTouchSpreadMin) return false;
+  const Eigen::Vector2d along = (b - a).normalized();
+  auto off_line = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - a;
+    return std::abs(along.x() * d.y() - along.y() * d.x());
+  };
+  const Eigen::Vector2d c = farthest(off_line);
+  straight = off_line(c) < kTouchSpreadMin;
+  points = {Eigen::Vector3d(a.x(), a.y(), 0), Eigen::Vector3d(b.x(), b.y(), 0),
+            Eigen::Vector3d(c.x(), c.y(), 0)};
+  return true;
+}
+
+// The plane through the line of two touched points, turned about that line
+// as the estimate's (a drawing nearly straight: its touches give no tilt
+// across it, and none is needed beyond its width).
+Eigen::Isometry3d planeAlongLine(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Isometry3d& estimate) {
+  const Eigen::Vector3d along = (b - a).normalized();
+  const Eigen::Vector3d normal = estimate.linear().col(2);
+  Eigen::Isometry3d plane = Eigen::Isometry3d::Identity();
+  plane.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(),
+                                                      (normal - normal.dot(along) * along).normalized())
+                       .toRotationMatrix();
+  plane.translation() = (a + b) / 2;
+  return plane;
+}
+
 // The backend stopped the robot: the session ends where it is.
 struct RobotFault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The pen found no paper under a dot it was to touch.
+struct SheetNotTouched : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -220,6 +281,86 @@ SheetEstimate DrawingSession::findSheet(SessionResult& result,
                       first.seen);
 }
 
+void DrawingSession::estimateSheet(SessionResult& result,
+                                   const std::function<void(const SessionProgress&)>& progress) {
+  const SheetEstimateChoice& choice = config_.sheet_estimate;
+  result.sheet_method = sheetEstimateMethodName(choice.method);
+  if (choice.method == SheetEstimateMethod::kGiven) {
+    result.sheet = SheetEstimate{};
+    result.sheet.rMo = choice.givenPose();
+    // The scene before the drawing, for the report; it estimates nothing.
+    robot_.grabLeftHandImage(result.camera_before);
+  } else {
+    result.sheet = findSheet(result, progress);
+    result.camera_before = result.sheet.last_frame;
+  }
+  result.sheet.rMo = choice.believed(result.sheet.rMo);
+  result.sheet_before_touch = result.sheet.rMo;
+}
+
+void DrawingSession::touchSheet(SessionResult& result, const PenTrajectory& trajectory,
+                                const std::function<void(const SessionProgress&)>& progress) {
+  const SheetEstimateChoice& choice = config_.sheet_estimate;
+  if (!touchesTheSheet(choice.method)) return;
+
+  // The thesis's three touches: the upper-left, upper-right and lower-left
+  // dots where the estimate puts them, or three points of the drawing, the
+  // pen coming down along the estimate's normal.
+  const Eigen::Isometry3d believed = result.sheet.rMo;
+  const std::array<Eigen::Vector3d, 4> dots = config_.sheet.dotCenters();
+  std::array<Eigen::Vector3d, 3> on_sheet = {dots[0], dots[1], dots[3]};
+  std::array<std::string, 3> names = {"upper-left dot", "upper-right dot", "lower-left dot"};
+  result.touch_points = "dots";
+  bool straight = false;
+  if (choice.method == SheetEstimateMethod::kVisualThenTouch &&
+      choice.touch_points == TouchPoints::kDrawing && spreadDrawingPoints(trajectory, on_sheet, straight)) {
+    names = {"drawing's first touch point", "drawing's second touch point", "drawing's third touch point"};
+    result.touch_points = "drawing";
+  }
+  const std::array<Eigen::Vector3d, 3> points = {believed * on_sheet[0], believed * on_sheet[1],
+                                                 believed * on_sheet[2]};
+  const std::unique_ptr<DrawingController> controller = makeController(config_.touch_controller, pen_chain_);
+  const double start = robot_.time();
+  RobotState state;
+  readChecked(state);
+  TouchResult touch;
+  int last_dot = -1;
+  try {
+    touch = touchThreePoints(
+        robot_, *controller, pen_chain_, points, believed, config_.initial_pose.left, choice.touch,
+        [&](int dot) {
+          RobotState now;
+          readChecked(now);
+          if (progress && dot != last_dot) progress({"sheet touch", dot / 3.0, robot_.time()});
+          last_dot = dot;
+        },
+        &names);
+  } catch (const RobotFault&) {
+    throw;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    result.touch_time_s = robot_.time() - start;
+    controller->stop(robot_);
+    penUpAndStop(believed);
+    moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
+    throw SheetNotTouched(std::string("the sheet could not be touched: ") + e.what());
+  }
+  controller->stop(robot_);
+  result.touch_time_s = robot_.time() - start;
+  result.touched = true;
+  result.touch_contacts = touch.contacts;
+  result.touch_forces = touch.forces;
+  if (choice.method == SheetEstimateMethod::kTouch) {
+    result.sheet.rMo = touch.rMo;
+  } else {
+    const std::array<Eigen::Vector3d, 3>& c = touch.contacts;
+    result.sheet.rMo =
+        refineWithTouchedPlane(believed, straight ? planeAlongLine(c[0], c[1], believed)
+                                                  : planeThroughPoints(c, believed.linear().col(2)));
+  }
+}
+
 bool DrawingSession::takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResult& result,
                                       const std::function<void(const SessionProgress&)>& progress) {
   const FinalPictureConfig& wanted = config_.final_picture;
@@ -344,10 +485,10 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
   try {
     // 1. The initial pose.
     moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
-    // 2-3. The sheet from the hand camera.
+    // 2-3. The sheet from the hand camera (or as given).
     if (progress) progress({"sheet estimation", 0.0, robot_.time()});
     try {
-      result.sheet = findSheet(result, progress);
+      estimateSheet(result, progress);
     } catch (const SheetNotFound& not_found) {
       result.sheet = not_found.seen;
       result.camera_before = result.sheet.last_frame;
@@ -359,11 +500,21 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
       readChecked(state);
       throw;
     }
-    result.camera_before = result.sheet.last_frame;
-    const Eigen::Isometry3d rMo = result.sheet.rMo;
-    // 4. Every point within reach, before any motion.
-    const std::string unreachable = checkReach(trajectory, rMo);
+    // 4. Every point within reach, before any motion (and again with the
+    // touched sheet).
+    std::string unreachable = checkReach(trajectory, result.sheet.rMo);
     if (!unreachable.empty()) return failed(SessionFailure::kOutOfReach, unreachable);
+    try {
+      touchSheet(result, trajectory, progress);
+    } catch (const SheetNotTouched& not_touched) {
+      return failed(SessionFailure::kSheetNotTouched, not_touched.what());
+    }
+    const Eigen::Isometry3d rMo = result.sheet.rMo;
+    if (result.touched) {
+      unreachable = checkReach(trajectory, rMo);
+      if (!unreachable.empty())
+        return failed(SessionFailure::kOutOfReach, unreachable + " (the touched sheet)");
+    }
 
     // 5. Above the first point, then the strokes.
     const PoseSolution first =
@@ -569,6 +720,7 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
     // (The sheet found from a place of the search: its dots' pixels are
     // not those of a picture from the initial pose.)
     const bool same_view = result.final_picture_pose != "close" && result.sheet_search.empty() &&
+                           result.sheet.frames > 0 &&
                            result.camera_after.image.size() == result.camera_before.image.size();
     if (!same_view) return;
     dots = result.sheet.dot_pixels;

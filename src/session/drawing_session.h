@@ -5,12 +5,14 @@
 // compared.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "backend/robot_backend.h"
 #include "backend/simulation_truth.h"
+#include "control/controller_config.h"
 #include "control/drawing_controller.h"
 #include "control/force_band.h"
 #include "evaluation/drawing_evaluation.h"
@@ -20,6 +22,7 @@
 #include "planning/input_reference.h"
 #include "planning/pen_trajectory.h"
 #include "session/final_picture.h"
+#include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
 #include "vision/sheet_estimation.h"
 
@@ -34,7 +37,11 @@ struct SessionConfig {
   SheetConfig sheet;  // the sheet's layout (dots) as the robot knows it
   SheetEstimationConfig sheet_estimation;
   SheetSearchConfig sheet_search;  // where else the camera looks when the dots are not all seen
-  FrontView front_view;            // the sheet's drawing zone (frontViewOf)
+  // How the sheet's pose is had (the camera, touch, both, given), and the
+  // controller the pen touches with (its type sheet_estimate.touch_controller).
+  SheetEstimateChoice sheet_estimate;
+  ControllerConfig touch_controller;
+  FrontView front_view;  // the sheet's drawing zone (frontViewOf)
   // The same zone for the twin's true ink, finer than the camera sees it.
   double truth_px_per_mm = 4.0;
   StrokeBreakConfig breaks;  // how breaks, corners and overshoot are looked for
@@ -100,10 +107,15 @@ struct SessionProgress {
 // with the robot unharmed and holding where it was.
 enum class SessionFailure {
   kNone,
-  kSheetNotFound,   // the hand camera did not find the sheet's four dots
-  kOutOfReach,      // a point of the drawing is out of the right arm's reach
-  kNoFinalPicture,  // the hand camera gave no picture of the finished drawing
+  kSheetNotFound,    // the hand camera did not find the sheet's four dots
+  kOutOfReach,       // a point of the drawing is out of the right arm's reach
+  kNoFinalPicture,   // the hand camera gave no picture of the finished drawing
+  kSheetNotTouched,  // the pen did not find the paper under one of the three dots it was to touch
 };
+
+inline constexpr SessionFailure kSessionFailures[] = {
+    SessionFailure::kSheetNotFound, SessionFailure::kOutOfReach, SessionFailure::kNoFinalPicture,
+    SessionFailure::kSheetNotTouched};
 
 // A failure's name as metrics.json has it ("sheet_not_found", ...; "" for
 // none).
@@ -117,6 +129,8 @@ inline const char* failureName(SessionFailure failure) {
       return "out_of_reach";
     case SessionFailure::kNoFinalPicture:
       return "no_final_picture";
+    case SessionFailure::kSheetNotTouched:
+      return "sheet_not_touched";
   }
   return "";
 }
@@ -145,7 +159,20 @@ struct SessionResult {
   // The signal (SIGINT, SIGTERM) that stopped the session where it was, 0
   // when none did.
   int interrupted_by = 0;
+  // The sheet's pose the drawing used (sheet.rMo) and, from the camera,
+  // its pictures; with SheetEstimateChoice::kGiven the given pose and no
+  // pictures.
   SheetEstimate sheet;
+  // How it was had (sheetEstimateMethodName), and with a touch: the pose
+  // before the touch (the camera's or the given one, as believed) and the
+  // three contacts (robot base frame; upper-left, upper-right, lower-left).
+  std::string sheet_method = "visual";
+  std::string touch_points;  // what was touched: "dots" or "drawing" ("" without a touch)
+  Eigen::Isometry3d sheet_before_touch = Eigen::Isometry3d::Identity();
+  bool touched = false;
+  std::array<Eigen::Vector3d, 3> touch_contacts{};
+  std::array<double, 3> touch_forces{};  // N, the pressing force estimate at each contact
+  double touch_time_s = 0.0;             // robot time spent touching
   // The places the camera looked from when the initial pose did not show
   // the four dots, the initial pose first; empty when it did.
   std::vector<SheetSearchPlace> sheet_search;
@@ -252,6 +279,15 @@ class DrawingSession {
   bool takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResult& result,
                         const std::function<void(const SessionProgress&)>& progress);
   void penUpAndStop(const Eigen::Isometry3d& rMo);
+  // Steps 2-3 as SheetEstimateChoice says: the camera's estimate (findSheet)
+  // or the given pose, as believed (result.sheet, sheet_before_touch).
+  // Throws SheetNotFound as findSheet.
+  void estimateSheet(SessionResult& result, const std::function<void(const SessionProgress&)>& progress);
+  // Then, for touch and visual_then_touch, the three touches and the
+  // estimate they give; throws SheetNotTouched (the right arm back at the
+  // initial pose) when the pen finds no paper.
+  void touchSheet(SessionResult& result, const PenTrajectory& trajectory,
+                  const std::function<void(const SessionProgress&)>& progress);
   // Reads the state; throws RobotFault when the backend has stopped the robot.
   void readChecked(RobotState& state);
   void waitChecked();
