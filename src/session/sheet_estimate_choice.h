@@ -81,26 +81,22 @@ struct SheetEstimateChoice {
   HapticConfig touch;
 
   // The given pose (rMo).
-  Eigen::Isometry3d givenPose() const {
-    const Eigen::Vector3d r = given_rpy_deg * M_PI / 180.0;
+  Eigen::Isometry3d givenPose() const { return pose(given_position_mm, given_rpy_deg); }
+  // An estimate as believed (believed_offset_mm, believed_rotation_deg).
+  Eigen::Isometry3d believed(const Eigen::Isometry3d& rMo) const {
+    return rMo * pose(believed_offset_mm, believed_rotation_deg);
+  }
+  // A pose from a position (mm) and a roll, pitch and yaw about the fixed
+  // x, y and z axes (degrees).
+  static Eigen::Isometry3d pose(const Eigen::Vector3d& position_mm, const Eigen::Vector3d& rpy_deg) {
+    const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
                      Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
                      Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
                         .toRotationMatrix();
-    pose.translation() = given_position_mm / 1000.0;
+    pose.translation() = position_mm / 1000.0;
     return pose;
-  }
-  // An estimate as believed (believed_offset_mm, believed_rotation_deg).
-  Eigen::Isometry3d believed(const Eigen::Isometry3d& rMo) const {
-    const Eigen::Vector3d r = believed_rotation_deg * M_PI / 180.0;
-    Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
-    move.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
-    move.translation() = believed_offset_mm / 1000.0;
-    return rMo * move;
   }
 
   template <class Archive>
