@@ -33,7 +33,7 @@ def f(key, digits=2):
     v = m.get(key)
     return ("%.*f" % (digits, v)) if isinstance(v, (int, float)) and not isinstance(v, bool) else "-"
 print("| " + " | ".join(sys.argv[2:5] + [f("plane_height_offset_mm"), f("plane_normal_error_deg"),
-      f("truth_coverage", 3), f("truth_chamfer_mm"), f("max_pen_force_n", 1), f("sim_time_s", 1)]) + " |")
+      f("truth_coverage", 3), f("truth_chamfer_mm"), f("max_pen_force_n", 1)]) + " |")
 PY
     done
   done

@@ -136,7 +136,7 @@ struct RobotFault : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The pen found no paper under a dot it was to touch.
+// The pen found no paper under a point it was to touch.
 struct SheetNotTouched : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
