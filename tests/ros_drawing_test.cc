@@ -39,6 +39,19 @@ std::vector<std::string> twin(std::vector<std::string> extra = {}, const std::st
   return argv;
 }
 
+// `baxter-draw report` on the bag of the run in folder/ros, into
+// folder/report: it must judge the drawing as the run did (exit status
+// `status`, done with or without every bound met); its metrics.json.
+void reportFromBag(const fs::path& folder, int status, nlohmann::json& rebuilt) {
+  ChildProcess report({test::program("baxter-draw"), "report", (folder / "ros" / "run.bag").string(), "--out",
+                       (folder / "report").string()},
+                      folder / "report.log");
+  const int rebuilt_status = report.wait(60.0);
+  EXPECT_EQ(rebuilt_status, status) << "the bag's report judges the drawing as its run did";
+  ASSERT_TRUE(rebuilt_status == 0 || rebuilt_status == 2) << report.output();
+  rebuilt = metricsOf(folder / "report");
+}
+
 TEST(RosDrawing, DrawsAsTheDirectSimulationDoesAndTheBagRebuildsTheReport) {
   const fs::path folder = test::testFolder("ros_drawing");
   RosMaster master(folder);
@@ -78,13 +91,8 @@ TEST(RosDrawing, DrawsAsTheDirectSimulationDoesAndTheBagRebuildsTheReport) {
       << "ROS " << ros["chamfer_mm"] << " mm, direct " << sim["chamfer_mm"] << " mm";
 
   // The bag alone gives the same report.
-  ChildProcess report({test::program("baxter-draw"), "report", (folder / "ros" / "run.bag").string(), "--out",
-                       (folder / "report").string()},
-                      folder / "report.log");
-  const int rebuilt_status = report.wait(60.0);
-  EXPECT_EQ(rebuilt_status, status) << "the bag's report judges the drawing as its run did";
-  ASSERT_TRUE(rebuilt_status == 0 || rebuilt_status == 2) << report.output();
-  const nlohmann::json rebuilt = metricsOf(folder / "report");
+  nlohmann::json rebuilt;
+  ASSERT_NO_FATAL_FAILURE(reportFromBag(folder, status, rebuilt));
   EXPECT_NEAR(rebuilt["chamfer_mm"].get<double>(), ros["chamfer_mm"].get<double>(), 1e-9);
   EXPECT_NEAR(rebuilt["coverage"].get<double>(), ros["coverage"].get<double>(), 1e-9);
   EXPECT_GT(rebuilt["recorded_messages"].value("/robot/joint_states", 0), 10000);
@@ -129,13 +137,8 @@ TEST(RosDrawing, TheSheetIsTouchedOverRosAsInTheDirectSimulation) {
   }
   EXPECT_NEAR(ros["chamfer_mm"].get<double>(), sim["chamfer_mm"].get<double>(), 0.5);
 
-  ChildProcess report({test::program("baxter-draw"), "report", (folder / "ros" / "run.bag").string(), "--out",
-                       (folder / "report").string()},
-                      folder / "report.log");
-  const int rebuilt_status = report.wait(60.0);
-  EXPECT_EQ(rebuilt_status, status) << "the bag's report judges the drawing as its run did";
-  ASSERT_TRUE(rebuilt_status == 0 || rebuilt_status == 2) << report.output();
-  const nlohmann::json rebuilt = metricsOf(folder / "report");
+  nlohmann::json rebuilt;
+  ASSERT_NO_FATAL_FAILURE(reportFromBag(folder, status, rebuilt));
   EXPECT_EQ(rebuilt.value("sheet_estimate", std::string()), "visual_then_touch");
   EXPECT_EQ(rebuilt["touch_points"], ros["touch_points"]);
   EXPECT_EQ(rebuilt["touch_contacts_mm"], ros["touch_contacts_mm"]);
