@@ -9,6 +9,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <std_msgs/String.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -170,6 +171,25 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
     outcome["touch_forces"] = result.touch_forces;
     outcome["touch_points"] = result.touch_points;
   }
+  // The completion's passes (their stretches without their paths).
+  if (!result.completion.empty()) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const CompletionPass& pass : result.completion) {
+      nlohmann::json stretches = nlohmann::json::array();
+      for (const MissingStretch& m : pass.stretches)
+        stretches.push_back({m.stroke, m.from_mm, m.to_mm, m.missing_mm});
+      passes.push_back({{"coverage_before", pass.coverage_before},
+                        {"truth_coverage_before", pass.truth_coverage_before},
+                        {"truth_spurious_ink_before", pass.truth_spurious_ink_before},
+                        {"stretches", stretches},
+                        {"drawn_length_mm", pass.drawn_length_mm},
+                        {"time_s", pass.time_s},
+                        {"drawn", pass.drawn},
+                        {"note", pass.note}});
+    }
+    outcome["completion"] = passes;
+    outcome["completion_paper_offset_mm"] = result.completion_paper_offset_mm;
+  }
   std_msgs::String text;
   text.data = outcome.dump();
   bag.write(kRecordedOutcomeTopic, time, text);
@@ -309,6 +329,36 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
               Eigen::Vector3d(contacts[3 * i], contacts[3 * i + 1], contacts[3 * i + 2]);
           record.result.touch_forces[i] = forces[i];
         }
+      }
+      if (o.contains("completion") && o["completion"].is_array()) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const auto number = [nan](const nlohmann::json& j, const char* key) {
+          return j.contains(key) && j[key].is_number() ? j[key].get<double>() : nan;
+        };
+        for (const nlohmann::json& p : o["completion"]) {
+          if (!p.is_object()) continue;
+          CompletionPass pass;
+          pass.coverage_before = number(p, "coverage_before");
+          pass.truth_coverage_before = number(p, "truth_coverage_before");
+          pass.truth_spurious_ink_before = number(p, "truth_spurious_ink_before");
+          pass.drawn_length_mm = p.value("drawn_length_mm", 0.0);
+          pass.time_s = p.value("time_s", 0.0);
+          pass.drawn = p.value("drawn", false);
+          pass.note = p.value("note", std::string());
+          if (p.contains("stretches") && p["stretches"].is_array()) {
+            for (const nlohmann::json& m : p["stretches"]) {
+              if (!m.is_array() || m.size() != 4) continue;
+              MissingStretch stretch;
+              stretch.stroke = m[0].is_number() ? m[0].get<int>() : 0;
+              stretch.from_mm = m[1].is_number() ? m[1].get<double>() : 0.0;
+              stretch.to_mm = m[2].is_number() ? m[2].get<double>() : 0.0;
+              stretch.missing_mm = m[3].is_number() ? m[3].get<double>() : 0.0;
+              pass.stretches.push_back(stretch);
+            }
+          }
+          record.result.completion.push_back(std::move(pass));
+        }
+        record.result.completion_paper_offset_mm = number(o, "completion_paper_offset_mm");
       }
       record.result.drawing_time_s = o.value("drawing_time_s", 0.0);
       record.result.settle_wait_s = o.value("settle_wait_s", 0.0);

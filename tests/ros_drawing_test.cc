@@ -146,6 +146,46 @@ TEST(RosDrawing, TheSheetIsTouchedOverRosAsInTheDirectSimulation) {
   EXPECT_NEAR(rebuilt["touch_time_s"].get<double>(), ros["touch_time_s"].get<double>(), 1e-9);
 }
 
+// Completing a drawing over ROS: the same session code, judged by the hand
+// camera alone (the served twin's truth is not the robot program's), draws
+// the stretch a sheet believed high left out, as the direct simulation does;
+// the bag keeps the passes.
+TEST(RosDrawing, TheCompletionDrawsWhatTheCameraFindsMissingAsInTheDirectSimulation) {
+  const fs::path folder = test::testFolder("ros_completion");
+  const std::string scenario =
+      std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios/completion_small_circle.yaml";
+  RosMaster master(folder);
+  ChildProcess robot(twin({}, scenario), folder / "twin.log");
+  ChildProcess run(client(folder / "ros", {"--yes"}, scenario), folder / "client.log");
+  const int status = run.wait(150.0);
+  ASSERT_TRUE(status == 0 || status == 2) << status << "\n" << run.output() << "\ntwin:\n" << robot.output();
+  const nlohmann::json ros = metricsOf(folder / "ros");
+  ASSERT_TRUE(ros.value("completed", false)) << ros.dump(2);
+  EXPECT_FALSE(ros.contains("truth_coverage")) << "the robot program has no truth";
+  EXPECT_LT(ros.value("first_pass_coverage", 1.0), 0.9) << "the premise: the landing lost a stretch";
+  EXPECT_GT(ros.value("coverage", 0.0), 0.97);
+  EXPECT_EQ(ros.value("completion_passes", -1), 1);
+  EXPECT_EQ(ros.value("completion_remaining_stretches", -1), 0);
+  EXPECT_NEAR(ros.value("completion_paper_offset_mm", 0.0), 20.0, 1.5) << "the paper where the pen found it";
+
+  ChildProcess direct(
+      {test::program("baxter-draw"), "run", scenario, "--quiet", "--out", (folder / "sim").string()},
+      folder / "sim.log");
+  ASSERT_EQ(direct.wait(120.0), 0) << direct.output();
+  const nlohmann::json sim = metricsOf(folder / "sim");
+  EXPECT_GT(sim.value("truth_coverage", 0.0), 0.98) << "the direct run's true ink, completed";
+  EXPECT_EQ(ros["completion_strokes"], sim["completion_strokes"]);
+  EXPECT_NEAR(ros["completion_length_mm"].get<double>(), sim["completion_length_mm"].get<double>(), 3.0);
+  EXPECT_NEAR(ros["first_pass_coverage"].get<double>(), sim["first_pass_coverage"].get<double>(), 0.05);
+
+  nlohmann::json rebuilt;
+  ASSERT_NO_FATAL_FAILURE(reportFromBag(folder, status, rebuilt));
+  for (const char* key : {"completion_passes", "completion_strokes", "first_pass_coverage",
+                          "completion_remaining_stretches", "completion_detail"})
+    EXPECT_EQ(rebuilt[key], ros[key]) << key;
+  EXPECT_NEAR(rebuilt["completion_length_mm"].get<double>(), ros["completion_length_mm"].get<double>(), 1e-9);
+}
+
 TEST(RosFaults, NoMasterIsAClearErrorWithinFiveSeconds) {
   const fs::path folder = test::testFolder("ros_no_master");
   const std::string uri = "http://127.0.0.1:" + std::to_string(test::freePort());

@@ -163,6 +163,59 @@ void addBreaks(nlohmann::json& m, const std::string& prefix, const StrokeBreakSu
 
 }  // namespace
 
+// The completion's passes (SessionConfig::completion): what each looked at
+// and drew again, the drawing before the first (camera and truth) and what
+// the camera still finds missing.
+void addCompletion(nlohmann::json& m, const SessionResult& result) {
+  int passes = 0, strokes = 0;
+  double length = 0.0, time = 0.0;
+  nlohmann::json detail = nlohmann::json::array();
+  for (const CompletionPass& pass : result.completion) {
+    double missing = 0.0;
+    for (const MissingStretch& stretch : pass.stretches) missing += stretch.missing_mm;
+    if (pass.drawn) {
+      ++passes;
+      strokes += static_cast<int>(pass.stretches.size());
+      length += pass.drawn_length_mm;
+      time += pass.time_s;
+    }
+    nlohmann::json one = {{"coverage_before", finiteOrNan(pass.coverage_before)},
+                          {"truth_coverage_before", finiteOrNan(pass.truth_coverage_before)},
+                          {"stretches", pass.stretches.size()},
+                          {"missing_mm", missing},
+                          {"drawn", pass.drawn},
+                          {"drawn_length_mm", pass.drawn_length_mm},
+                          {"time_s", pass.time_s}};
+    if (!pass.note.empty()) one["note"] = pass.note;
+    detail.push_back(one);
+  }
+  m["completion_passes"] = passes;
+  m["completion_strokes"] = strokes;
+  m["completion_length_mm"] = length;
+  m["completion_time_s"] = time;
+  // Without a completion the drawing is its own first pass.
+  if (result.completion.empty()) {
+    m["first_pass_coverage"] = result.expected_vs_drawn.coverage;
+    if (!result.truth.ink.empty()) {
+      m["first_pass_truth_coverage"] = result.expected_vs_truth.coverage;
+      m["first_pass_truth_spurious_ink"] = result.expected_vs_truth.spurious_ink;
+    }
+  } else {
+    const CompletionPass& first = result.completion.front();
+    m["first_pass_coverage"] = finiteOrNan(first.coverage_before);
+    if (!result.truth.ink.empty()) {
+      m["first_pass_truth_coverage"] = finiteOrNan(first.truth_coverage_before);
+      m["first_pass_truth_spurious_ink"] = finiteOrNan(first.truth_spurious_ink_before);
+    }
+    m["completion_detail"] = detail;
+    m["completion_paper_offset_mm"] = finiteOrNan(result.completion_paper_offset_mm);
+  }
+  double remaining = 0.0;
+  for (const MissingStretch& stretch : result.completion_remaining) remaining += stretch.missing_mm;
+  m["completion_remaining_stretches"] = result.completion_remaining.size();
+  m["completion_remaining_mm"] = remaining;
+}
+
 nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& context) {
   nlohmann::json m;
   const DrawingComparison& drawn = result.expected_vs_drawn;
@@ -218,6 +271,7 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
       if (metric.from_drawn_picture) m[metric.name] = nullptr;
     }
   }
+  addCompletion(m, result);
   m["sheet_estimate"] = result.sheet_method;
   m["touch_time_s"] = result.touch_time_s;
   if (result.touched) {

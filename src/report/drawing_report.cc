@@ -35,6 +35,35 @@ cv::Mat onPaper(const cv::Mat& ink) {
   return picture;
 }
 
+// The completion at a glance: the expected drawing in grey, the camera's
+// drawing before the first pass in black, each pass's stretches drawn again
+// over it (the first green, the second orange, later ones violet) and the
+// stretches still missing after the last in red.
+cv::Mat completionPicture(const SessionResult& result) {
+  const FrontView& view = result.view;
+  cv::Mat picture(view.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  if (!result.expected.ink.empty()) picture.setTo(cv::Scalar(215, 215, 215), result.expected.ink);
+  if (!result.first_pass_drawn.ink.empty())
+    picture.setTo(cv::Scalar(40, 40, 40), result.first_pass_drawn.ink);
+  const int width = std::max(1, static_cast<int>(std::lround(0.8 * view.px_per_mm)));
+  auto stroke = [&](const std::vector<MissingStretch>& stretches, const cv::Scalar& colour) {
+    for (const MissingStretch& stretch : stretches) {
+      std::vector<cv::Point> line;
+      for (const Eigen::Vector2d& p : stretch.path) {
+        const cv::Point2d q = view.pixel(p);
+        line.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+      }
+      cv::polylines(picture, line, false, colour, width, cv::LINE_AA);
+    }
+  };
+  const cv::Scalar colours[] = {cv::Scalar(0, 170, 0), cv::Scalar(0, 140, 255), cv::Scalar(200, 60, 160)};
+  for (size_t k = 0; k < result.completion.size(); ++k) {
+    if (result.completion[k].drawn) stroke(result.completion[k].stretches, colours[std::min<size_t>(k, 2)]);
+  }
+  stroke(result.completion_remaining, cv::Scalar(0, 0, 230));
+  return picture;
+}
+
 }  // namespace
 
 cv::Mat dotSearchPicture(const SheetEstimate& sheet, bool found) {
@@ -192,6 +221,11 @@ nlohmann::json writeRunOutputs(const std::string& folder, const SessionResult& r
     picture("breaks.png",
             breaksPicture(result.expected, result.drawn, result.drawn_breaks.missing, result.view),
             "Camera along the strokes: missing red, extra blue");
+  }
+  if (!result.first_pass_drawn.ink.empty()) {
+    picture("completion.png", completionPicture(result),
+            "Completion: the camera's drawing before it (black), the stretches drawn again (green, then "
+            "orange), still missing (red)");
   }
   picture("camera_before.png", result.camera_before.image, "Camera before");
   picture("camera_after.png", result.camera_after.image, "Camera after");

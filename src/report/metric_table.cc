@@ -377,6 +377,40 @@ std::vector<MetricInfo> buildTable() {
       Row("touch_points", "",
           "what the pen touched: dots (the sheet's three dots) or drawing (three points of the drawing's "
           "strokes, session.sheet_estimate.touch_points)"),
+      // Completing the drawing (session.completion).
+      Row("completion_passes", "",
+          "passes that drew missing stretches again after the drawing (session.completion.passes at most)")
+          .lower()
+          .bound(),
+      Row("completion_strokes", "", "the missing stretches drawn again, over every pass").lower().bound(),
+      Row("completion_length_mm", "mm", "their pen-down length").lower().bound(),
+      Row("completion_time_s", "s",
+          "robot time of the completion's passes, from each first move to its picture")
+          .lower()
+          .bound(),
+      Row("completion_detail", "",
+          "each pass: the camera's coverage_before and the truth's, the stretches found missing and their "
+          "missing_mm, whether it drew, drawn_length_mm, time_s, and a note when it could not draw"),
+      Row("first_pass_coverage", "",
+          "coverage of the drawing before the completion, as the camera saw it (coverage without one)")
+          .higher()
+          .drawn()
+          .bound(),
+      Row("first_pass_truth_coverage", "", "truth_coverage before the completion").higher().truth().bound(),
+      Row("first_pass_truth_spurious_ink", "",
+          "truth_spurious_ink before the completion: truth_spurious_ink minus it is the ink the completion "
+          "added off the lines (it cannot be taken off)")
+          .truth(),
+      Row("completion_remaining_stretches", "",
+          "stretches the camera finds missing after the last pass, or in the drawing without a completion: "
+          "what a further pass would draw (session.completion's own measure)")
+          .lower()
+          .drawn()
+          .bound(),
+      Row("completion_remaining_mm", "mm", "their missing length").lower().drawn().bound(),
+      Row("completion_paper_offset_mm", "mm",
+          "where the pen found the paper while drawing, along the sheet's normal from the estimate (positive "
+          "beyond it): the stretches are drawn there when it is session.completion.min_paper_offset_mm off"),
       // The pen force (the twin's true force, the estimate on the robot).
       Row("pen_force_band_n", "N",
           "[min, max], the band the pen force is judged against (the controller's own)"),

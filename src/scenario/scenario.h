@@ -20,6 +20,7 @@
 #include "session/final_picture.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
+#include "session/stroke_completion.h"
 
 namespace baxter {
 
@@ -142,6 +143,7 @@ struct DrawingSetup {
   FinalPictureConfig final_picture;            // the picture that judges the drawing
   SheetSearchConfig sheet_search;              // where else the camera looks for the dots
   SheetEstimateChoice sheet_estimate;          // camera, touch, both or given
+  CompletionConfig completion;                 // the missing stretches drawn again after the drawing
 
   // The session's own fields (the scenario's "session" section).
   template <class Archive>
@@ -151,6 +153,7 @@ struct DrawingSetup {
     a.object("final_picture", final_picture);
     a.object("sheet_search", sheet_search);
     a.object("sheet_estimate", sheet_estimate);
+    a.object("completion", completion);
   }
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "control/joint_move.h"
 #include "evaluation/input_reference_image.h"
 #include "io/interrupt.h"
+#include "planning/stroke_timing.h"
 #include "vision/haptic_sheet.h"
 #include "vision/pose_solver.h"
 
@@ -147,6 +149,22 @@ struct Interrupted : std::runtime_error {
       : std::runtime_error(interruptName(signal_number)), signal(signal_number) {}
   int signal;
 };
+
+// The paper's surface along the sheet's z (into the paper) where the pen
+// touched it while drawing: the median height of the pen tip in contact,
+// less its indentation; NaN with fewer than 100 ticks in contact.
+double paperSurfaceFromLog(const std::vector<SessionTick>& log, const Eigen::Isometry3d& rMo,
+                           double indentation) {
+  const Eigen::Isometry3d oMr = rMo.inverse();
+  std::vector<double> heights;
+  for (const SessionTick& tick : log) {
+    if (tick.drawing && tick.contact) heights.push_back((oMr * tick.pen_position).z());
+  }
+  if (heights.size() < 100) return std::numeric_limits<double>::quiet_NaN();
+  const auto middle = heights.begin() + static_cast<long>(heights.size() / 2);
+  std::nth_element(heights.begin(), middle, heights.end());
+  return *middle - indentation;
+}
 
 }  // namespace
 
@@ -465,13 +483,184 @@ void DrawingSession::penUpAndStop(const Eigen::Isometry3d& rMo) {
   moveRightArmTo(solution.converged ? solution.q : state.right.position, {}, "safe stop");
 }
 
+bool DrawingSession::drawTrajectory(const PenTrajectory& trajectory, DrawingController& controller,
+                                    const Eigen::Isometry3d& rMo, SessionResult& result,
+                                    const std::function<void(const SessionProgress&)>& progress,
+                                    const std::string& phase) {
+  const PoseSolution first =
+      solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
+  moveRightArmTo(first.q, progress, "approach");
+  RobotState state;
+  readChecked(state);
+  controller.start(robot_, state);
+  ControlInput input;
+  ControlOutput output;
+  input.rMo = rMo;
+  input.period = robot_.controlPeriod();
+  // Room in the log for every hold to run into its timeout, up to a
+  // minute of holds in all (past that a long hold may grow the log).
+  size_t settle_points = 0, strokes = 0;
+  for (size_t k = 0; k < trajectory.samples.size(); ++k) {
+    settle_points += trajectory.samples[k].settle ? 1 : 0;
+    strokes += trajectory.startsStroke(k) ? 1 : 0;
+  }
+  const double period = robot_.controlPeriod();
+  const size_t settle_ticks = static_cast<size_t>(config_.settle_timeout / period) + 1;
+  const size_t landing_ticks = static_cast<size_t>(config_.landing_timeout / period) + 1;
+  result.log.reserve(
+      result.log.size() + trajectory.samples.size() +
+      std::min(settle_points * settle_ticks + strokes * landing_ticks, static_cast<size_t>(60.0 / period)));
+  const double drawing_start = robot_.time();
+  drawing_since_ = drawing_start;
+  const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
+  bool stopped = false;
+  DwellHold settle;   // a rest above the paper, until the pen has caught up with it
+  DwellHold landing;  // a stroke's first point, until the pen presses
+  const double landing_force =
+      config_.pen_force_band.set_by_controller ? config_.pen_force_band.min : config_.contact_detection_force;
+  for (size_t i = 0; i < trajectory.samples.size();) {
+    const PenSample& sample = trajectory.samples[i];
+    readChecked(input.state);
+    input.target = toRobotFrame(sample, rMo);
+    bool hold_sample = false;
+    if (sample.settle && config_.settle_distance > 0) {
+      const double distance = (input.state.endpoint.pose.translation() - input.target.position).norm();
+      const bool caught_up = distance <= config_.settle_distance &&
+                             input.state.endpoint.twist.head<3>().norm() <= config_.settle_speed;
+      hold_sample = settle.holds(input.state.time, caught_up, config_.settle_dwell, config_.settle_timeout,
+                                 result.settle_timeouts);
+      if (hold_sample) result.settle_wait_s += period;
+    }
+    if (trajectory.startsStroke(i) && config_.landing_timeout > 0) {
+      // The force estimate of the last update: at rest on the first point until it presses.
+      hold_sample = landing.holds(input.state.time, output.normal_force >= landing_force,
+                                  config_.landing_dwell, config_.landing_timeout, result.landing_timeouts);
+      if (hold_sample) {
+        input.target.velocity.setZero();
+        result.landing_wait_s += period;
+      }
+    }
+    const auto update_start = std::chrono::steady_clock::now();
+    controller.update(input, output);
+    const double update_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - update_start).count();
+    update_us_total_ += update_us;
+    ++updates_;
+    result.controller_update_us_max = std::max(result.controller_update_us_max, update_us);
+    if (output.status != ControlStatus::kOk) {
+      stopped = true;
+      result.completed = false;
+      std::ostringstream reason;
+      reason << "the " << controller.name() << " controller stopped the " << phase << " at "
+             << robot_.time() - drawing_start << " s: " << statusName(output.status);
+      result.stop_reason = reason.str();
+      break;
+    }
+    robot_.write(ArmSide::kRight, output.command);
+    robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
+    robot_.waitForNextTick();
+
+    SessionTick tick;
+    tick.time = input.state.time;
+    tick.q = input.state.right.position;
+    tick.dq = input.state.right.velocity;
+    tick.effort = input.state.right.effort;
+    tick.q_desired = output.desired_position;
+    tick.commanded_torque = output.commanded_torque;
+    tick.pen_position = input.state.endpoint.pose.translation();
+    tick.pen_reference = input.target.position;
+    tick.force_in_sheet = output.force_in_sheet;
+    tick.normal_force = output.normal_force;
+    tick.height_offset = output.height_offset;
+    tick.drawing = sample.drawing;
+    tick.stroke = sample.stroke;
+    tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
+    tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_detection_force;
+    result.log.push_back(tick);
+    if (progress && i % report_every == 0 && !hold_sample) {
+      progress({phase, static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
+    }
+    if (!hold_sample) ++i;
+  }
+  result.drawing_time_s += robot_.time() - drawing_start;
+  drawing_since_ = kNotDrawing;
+  if (updates_ > 0) result.controller_update_us_mean = update_us_total_ / static_cast<double>(updates_);
+  controller.stop(robot_);
+  if (stopped) penUpAndStop(rMo);
+  return !stopped;
+}
+
+bool DrawingSession::completeDrawing(const PenTrajectory& trajectory, DrawingController& controller,
+                                     const Eigen::Isometry3d& drawn_on, SessionResult& result,
+                                     const std::function<void(const SessionProgress&)>& progress) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // The paper where the pen found it while drawing: the stretches are drawn
+  // on it, not where a sheet believed too high or too low would have them
+  // (a force-adaptive controller would lose each landing again).
+  Eigen::Isometry3d rMo = drawn_on;
+  const double surface = paperSurfaceFromLog(result.log, drawn_on, config_.sheet_estimate.touch.indentation);
+  if (std::isfinite(surface)) {
+    result.completion_paper_offset_mm = surface * 1000;
+    if (std::abs(surface) >= config_.completion.min_paper_offset)
+      rMo.translate(Eigen::Vector3d(0, 0, surface));
+  }
+  int next_stroke = 0;  // the stretches' strokes are numbered after the drawing's
+  for (const PenSample& sample : trajectory.samples) next_stroke = std::max(next_stroke, sample.stroke + 1);
+  for (int pass = 1; pass <= config_.completion.passes; ++pass) {
+    evaluate(result, trajectory, config_, truth_);
+    CompletionPass record;
+    record.coverage_before = result.drawn.ink.empty() ? nan : result.expected_vs_drawn.coverage;
+    record.truth_coverage_before = truth_ ? result.expected_vs_truth.coverage : nan;
+    record.truth_spurious_ink_before = truth_ ? result.expected_vs_truth.spurious_ink : nan;
+    if (pass == 1) result.first_pass_drawn = result.drawn;
+    if (result.drawn.ink.empty()) {
+      record.note = "the picture does not show the sheet's four dots: nothing to compare with the plan";
+      result.completion.push_back(std::move(record));
+      return true;
+    }
+    record.stretches =
+        missingStretches(result.expected_paths, result.drawn.ink, result.view, config_.completion.stretches);
+    if (record.stretches.empty()) {
+      result.completion.push_back(std::move(record));
+      return true;
+    }
+    std::vector<Stroke> strokes;
+    strokes.reserve(record.stretches.size());
+    for (const MissingStretch& stretch : record.stretches) strokes.push_back({stretch.path});
+    PenTrajectory more = timeStrokes(strokes, config_.completion_timing);
+    for (PenSample& sample : more.samples) {
+      if (sample.stroke >= 0) sample.stroke += next_stroke;
+    }
+    next_stroke += static_cast<int>(strokes.size());
+    const std::string unreachable = checkReach(more, rMo);
+    if (!unreachable.empty()) {
+      record.note = unreachable;
+      result.completion.push_back(std::move(record));
+      return true;
+    }
+    const double pass_start = robot_.time();
+    record.drawn = true;
+    record.drawn_length_mm = measureTrajectory(more).pen_down_length * 1000;
+    const bool drawn =
+        drawTrajectory(more, controller, rMo, result, progress, "completion pass " + std::to_string(pass));
+    moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
+    const bool pictured = takeFinalPicture(rMo, result, progress);
+    record.time_s = robot_.time() - pass_start;
+    result.completion.push_back(std::move(record));
+    if (!pictured) return false;
+    if (!drawn) return true;  // the controller's stop ends the session's drawing as it is
+  }
+  return true;
+}
+
 SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingController& controller,
                                   const std::function<void(const SessionProgress&)>& progress) {
   SessionResult result;
   const double start_time = robot_.time();
   if (trajectory.samples.empty()) throw std::runtime_error("the pen trajectory is empty: nothing to draw");
-  double drawing_start = start_time;
-  bool drawing = false;
+  drawing_since_ = kNotDrawing;
+  update_us_total_ = 0.0;
+  updates_ = 0;
   // A failure leaves the robot holding still and keeps what was taken, with
   // the expected picture beside it.
   auto failed = [&](SessionFailure failure, const std::string& reason) {
@@ -517,107 +706,9 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
     }
 
     // 5. Above the first point, then the strokes.
-    const PoseSolution first =
-        solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
-    moveRightArmTo(first.q, progress, "approach");
-    RobotState state;
-    readChecked(state);
-    controller.start(robot_, state);
-    ControlInput input;
-    ControlOutput output;
-    input.rMo = rMo;
-    input.period = robot_.controlPeriod();
-    // Room in the log for every hold to run into its timeout, up to a
-    // minute of holds in all (past that a long hold may grow the log).
-    size_t settle_points = 0, strokes = 0;
-    for (size_t k = 0; k < trajectory.samples.size(); ++k) {
-      settle_points += trajectory.samples[k].settle ? 1 : 0;
-      strokes += trajectory.startsStroke(k) ? 1 : 0;
-    }
-    const double period = robot_.controlPeriod();
-    const size_t settle_ticks = static_cast<size_t>(config_.settle_timeout / period) + 1;
-    const size_t landing_ticks = static_cast<size_t>(config_.landing_timeout / period) + 1;
-    result.log.reserve(
-        trajectory.samples.size() +
-        std::min(settle_points * settle_ticks + strokes * landing_ticks, static_cast<size_t>(60.0 / period)));
-    drawing_start = robot_.time();
-    drawing = true;
-    const size_t report_every = std::max<size_t>(1, trajectory.samples.size() / 50);
     result.completed = true;
-    double update_us_total = 0.0;
-    size_t updates = 0;
-    DwellHold settle;   // a rest above the paper, until the pen has caught up with it
-    DwellHold landing;  // a stroke's first point, until the pen presses
-    const double landing_force = config_.pen_force_band.set_by_controller ? config_.pen_force_band.min
-                                                                          : config_.contact_detection_force;
-    for (size_t i = 0; i < trajectory.samples.size();) {
-      const PenSample& sample = trajectory.samples[i];
-      readChecked(input.state);
-      input.target = toRobotFrame(sample, rMo);
-      bool hold_sample = false;
-      if (sample.settle && config_.settle_distance > 0) {
-        const double distance = (input.state.endpoint.pose.translation() - input.target.position).norm();
-        const bool caught_up = distance <= config_.settle_distance &&
-                               input.state.endpoint.twist.head<3>().norm() <= config_.settle_speed;
-        hold_sample = settle.holds(input.state.time, caught_up, config_.settle_dwell, config_.settle_timeout,
-                                   result.settle_timeouts);
-        if (hold_sample) result.settle_wait_s += period;
-      }
-      if (trajectory.startsStroke(i) && config_.landing_timeout > 0) {
-        // The force estimate of the last update: at rest on the first point until it presses.
-        hold_sample = landing.holds(input.state.time, output.normal_force >= landing_force,
-                                    config_.landing_dwell, config_.landing_timeout, result.landing_timeouts);
-        if (hold_sample) {
-          input.target.velocity.setZero();
-          result.landing_wait_s += period;
-        }
-      }
-      const auto update_start = std::chrono::steady_clock::now();
-      controller.update(input, output);
-      const double update_us =
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - update_start).count();
-      update_us_total += update_us;
-      ++updates;
-      result.controller_update_us_max = std::max(result.controller_update_us_max, update_us);
-      if (output.status != ControlStatus::kOk) {
-        result.completed = false;
-        std::ostringstream reason;
-        reason << "the " << controller.name() << " controller stopped the drawing at "
-               << robot_.time() - drawing_start << " s: " << statusName(output.status);
-        result.stop_reason = reason.str();
-        break;
-      }
-      robot_.write(ArmSide::kRight, output.command);
-      robot_.write(ArmSide::kLeft, {CommandMode::kPosition, config_.initial_pose.left});
-      robot_.waitForNextTick();
-
-      SessionTick tick;
-      tick.time = input.state.time;
-      tick.q = input.state.right.position;
-      tick.dq = input.state.right.velocity;
-      tick.effort = input.state.right.effort;
-      tick.q_desired = output.desired_position;
-      tick.commanded_torque = output.commanded_torque;
-      tick.pen_position = input.state.endpoint.pose.translation();
-      tick.pen_reference = input.target.position;
-      tick.force_in_sheet = output.force_in_sheet;
-      tick.normal_force = output.normal_force;
-      tick.height_offset = output.height_offset;
-      tick.drawing = sample.drawing;
-      tick.stroke = sample.stroke;
-      tick.true_force = truth_ ? truth_->truePenForce() : 0.0;
-      tick.contact = truth_ ? tick.true_force > 0.0 : output.normal_force > config_.contact_detection_force;
-      result.log.push_back(tick);
-      if (progress && i % report_every == 0 && !hold_sample) {
-        progress({"drawing", static_cast<double>(i) / trajectory.samples.size(), robot_.time()});
-      }
-      if (!hold_sample) ++i;
-    }
-    result.drawing_time_s = robot_.time() - drawing_start;
-    if (updates > 0) result.controller_update_us_mean = update_us_total / updates;
-    drawing = false;
-    controller.stop(robot_);
-    if (!result.completed) penUpAndStop(rMo);
+    const bool drawn = drawTrajectory(trajectory, controller, rMo, result, progress, "drawing");
+    RobotState state;
 
     // 6. Back to the initial pose, and the picture of the drawing.
     moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
@@ -626,16 +717,23 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
       return failed(SessionFailure::kNoFinalPicture,
                     "the hand camera gave no picture of the finished drawing");
     }
+    // 6b. The missing stretches drawn again, as the camera sees them.
+    if (drawn && config_.completion.passes > 0 &&
+        !completeDrawing(trajectory, controller, rMo, result, progress)) {
+      readChecked(state);
+      return failed(SessionFailure::kNoFinalPicture,
+                    "the hand camera gave no picture of the drawing after a completion pass");
+    }
   } catch (const RobotFault& fault) {
     // The backend has already stopped the robot; keep what was measured.
-    if (drawing) result.drawing_time_s = robot_.time() - drawing_start;
+    if (!std::isnan(drawing_since_)) result.drawing_time_s += robot_.time() - drawing_since_;
     result.completed = false;
     result.robot_fault = true;
     result.stop_reason = std::string("the robot was stopped: ") + fault.what();
     result.session_time_s = robot_.time() - start_time;
     return result;
   } catch (const Interrupted& interrupted) {
-    if (drawing) result.drawing_time_s = robot_.time() - drawing_start;
+    if (!std::isnan(drawing_since_)) result.drawing_time_s += robot_.time() - drawing_since_;
     result.completed = false;
     result.interrupted_by = interrupted.signal;
     result.stop_reason = std::string("interrupted by ") + interrupted.what() + " at robot time " +
@@ -732,6 +830,9 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
   if (have_input) result.input_vs_drawn = compareDrawings(result.input, result.drawn, view);
   result.drawn_breaks = strokeBreaks(result.expected_paths, result.drawn.ink, view,
                                      halfLineWidthMm(result.drawn, view), config.breaks);
+  // What a completion would draw again (after its last pass, when it ran).
+  result.completion_remaining =
+      missingStretches(result.expected_paths, result.drawn.ink, view, config.completion.stretches);
 }
 
 }  // namespace baxter

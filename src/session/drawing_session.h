@@ -6,7 +6,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,9 +23,11 @@
 #include "model/robot_model.h"
 #include "planning/input_reference.h"
 #include "planning/pen_trajectory.h"
+#include "planning/stroke_timing.h"
 #include "session/final_picture.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
+#include "session/stroke_completion.h"
 #include "vision/sheet_estimation.h"
 
 namespace baxter {
@@ -78,6 +82,11 @@ struct SessionConfig {
   // controller's force estimate is above this.
   double contact_detection_force = 1.75;
   double reach_tolerance = 0.001;  // m, an IK solution must come this close
+  // The passes that draw the missing stretches again after the drawing
+  // (none by default), and how those stretches are timed: the drawing's
+  // own timing, at the completion's speed.
+  CompletionConfig completion;
+  StrokeTimingConfig completion_timing;
 };
 
 // One control tick as the logs keep it.
@@ -226,6 +235,18 @@ struct SessionResult {
   // mean and the slowest: the budget a control tick leaves on a robot.
   double controller_update_us_mean = 0.0;
   double controller_update_us_max = 0.0;
+  // Completing the drawing (SessionConfig::completion): each pass's look and
+  // what it drew again, the camera's drawing before the first, and the
+  // stretches the camera finds missing in the final picture (after the
+  // last pass; without a completion, what one would draw).
+  std::vector<CompletionPass> completion;
+  DrawingImage first_pass_drawn;
+  std::vector<MissingStretch> completion_remaining;
+  // Where the pen found the paper while drawing, along the sheet's z from
+  // the estimate (mm, positive beyond it; NaN: too little contact to say):
+  // the stretches are drawn there when it is at least
+  // CompletionConfig::min_paper_offset off.
+  double completion_paper_offset_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 class DrawingSession {
@@ -279,6 +300,19 @@ class DrawingSession {
   bool takeFinalPicture(const Eigen::Isometry3d& rMo, SessionResult& result,
                         const std::function<void(const SessionProgress&)>& progress);
   void penUpAndStop(const Eigen::Isometry3d& rMo);
+  // Step 5: from above the trajectory's first point, each of its samples
+  // followed by the controller and logged (phase names the progress). False
+  // when the controller stopped it (result.completed false, stop_reason
+  // set), the pen lifted 5 cm.
+  bool drawTrajectory(const PenTrajectory& trajectory, DrawingController& controller,
+                      const Eigen::Isometry3d& rMo, SessionResult& result,
+                      const std::function<void(const SessionProgress&)>& progress, const std::string& phase);
+  // Step 6b (SessionConfig::completion): the passes that compare the final
+  // picture with the plan and draw the missing stretches again, each
+  // followed by a new final picture; false when the camera gave none.
+  bool completeDrawing(const PenTrajectory& trajectory, DrawingController& controller,
+                       const Eigen::Isometry3d& rMo, SessionResult& result,
+                       const std::function<void(const SessionProgress&)>& progress);
   // Steps 2-3 as SheetEstimateChoice says: the camera's estimate (findSheet)
   // or the given pose, as believed (result.sheet, sheet_before_touch).
   // Throws SheetNotFound as findSheet.
@@ -297,6 +331,12 @@ class DrawingSession {
   const SimulationTruth* truth_;
   ArmChain pen_chain_;
   ArmChain camera_chain_;
+  // While following a trajectory, the robot time it started (for the
+  // drawing time of a session stopped on the way); NaN otherwise.
+  static constexpr double kNotDrawing = std::numeric_limits<double>::quiet_NaN();
+  double drawing_since_ = kNotDrawing;
+  double update_us_total_ = 0.0;  // the controller's updates of the session, their computer time
+  size_t updates_ = 0;
 };
 
 }  // namespace baxter
