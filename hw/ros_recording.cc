@@ -181,6 +181,8 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
       passes.push_back({{"coverage_before", pass.coverage_before},
                         {"truth_coverage_before", pass.truth_coverage_before},
                         {"truth_spurious_ink_before", pass.truth_spurious_ink_before},
+                        {"extra_length_before_mm", pass.extra_length_before_mm},
+                        {"truth_extra_length_before_mm", pass.truth_extra_length_before_mm},
                         {"stretches", stretches},
                         {"drawn_length_mm", pass.drawn_length_mm},
                         {"time_s", pass.time_s},
@@ -341,6 +343,8 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
           pass.coverage_before = number(p, "coverage_before");
           pass.truth_coverage_before = number(p, "truth_coverage_before");
           pass.truth_spurious_ink_before = number(p, "truth_spurious_ink_before");
+          pass.extra_length_before_mm = number(p, "extra_length_before_mm");
+          pass.truth_extra_length_before_mm = number(p, "truth_extra_length_before_mm");
           pass.drawn_length_mm = p.value("drawn_length_mm", 0.0);
           pass.time_s = p.value("time_s", 0.0);
           pass.drawn = p.value("drawn", false);

@@ -26,7 +26,7 @@ def f(key, digits=3):
 print("| " + " | ".join(sys.argv[2:4] + [
     f("first_pass_truth_coverage") + " → " + f("truth_coverage"),
     f("first_pass_coverage") + " → " + f("coverage"),
-    f("first_pass_truth_spurious_ink") + " → " + f("truth_spurious_ink"),
+    f("first_pass_truth_extra_length_mm", 0) + " → " + f("truth_extra_length_mm", 0),
     f("completion_passes", 0), f("completion_strokes", 0), f("completion_length_mm", 0),
     f("completion_remaining_mm", 1), f("completion_time_s", 0)]) + " |")
 PY

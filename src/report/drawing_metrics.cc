@@ -196,16 +196,20 @@ void addCompletion(nlohmann::json& m, const SessionResult& result) {
   // Without a completion the drawing is its own first pass.
   if (result.completion.empty()) {
     m["first_pass_coverage"] = result.expected_vs_drawn.coverage;
+    m["first_pass_extra_length_mm"] = result.expected_vs_drawn.extra_length_mm;
     if (!result.truth.ink.empty()) {
       m["first_pass_truth_coverage"] = result.expected_vs_truth.coverage;
       m["first_pass_truth_spurious_ink"] = result.expected_vs_truth.spurious_ink;
+      m["first_pass_truth_extra_length_mm"] = result.expected_vs_truth.extra_length_mm;
     }
   } else {
     const CompletionPass& first = result.completion.front();
     m["first_pass_coverage"] = finiteOrNan(first.coverage_before);
+    m["first_pass_extra_length_mm"] = finiteOrNan(first.extra_length_before_mm);
     if (!result.truth.ink.empty()) {
       m["first_pass_truth_coverage"] = finiteOrNan(first.truth_coverage_before);
       m["first_pass_truth_spurious_ink"] = finiteOrNan(first.truth_spurious_ink_before);
+      m["first_pass_truth_extra_length_mm"] = finiteOrNan(first.truth_extra_length_before_mm);
     }
     m["completion_detail"] = detail;
     m["completion_paper_offset_mm"] = finiteOrNan(result.completion_paper_offset_mm);

@@ -396,7 +396,15 @@ std::vector<MetricInfo> buildTable() {
           .higher()
           .drawn()
           .bound(),
+      Row("first_pass_extra_length_mm", "mm",
+          "extra_length_mm before the completion (the camera's): extra_length_mm minus it is the line the "
+          "completion added off the plan")
+          .drawn(),
       Row("first_pass_truth_coverage", "", "truth_coverage before the completion").higher().truth().bound(),
+      Row("first_pass_truth_extra_length_mm", "mm",
+          "truth_extra_length_mm before the completion: truth_extra_length_mm minus it is the true ink the "
+          "completion added off the plan (it cannot be taken off)")
+          .truth(),
       Row("first_pass_truth_spurious_ink", "",
           "truth_spurious_ink before the completion: truth_spurious_ink minus it is the ink the completion "
           "added off the lines (it cannot be taken off)")

@@ -612,6 +612,8 @@ bool DrawingSession::completeDrawing(const PenTrajectory& trajectory, DrawingCon
     record.coverage_before = result.drawn.ink.empty() ? nan : result.expected_vs_drawn.coverage;
     record.truth_coverage_before = truth_ ? result.expected_vs_truth.coverage : nan;
     record.truth_spurious_ink_before = truth_ ? result.expected_vs_truth.spurious_ink : nan;
+    record.extra_length_before_mm = result.drawn.ink.empty() ? nan : result.expected_vs_drawn.extra_length_mm;
+    record.truth_extra_length_before_mm = truth_ ? result.expected_vs_truth.extra_length_mm : nan;
     if (pass == 1) result.first_pass_drawn = result.drawn;
     if (result.drawn.ink.empty()) {
       record.note = "the picture does not show the sheet's four dots: nothing to compare with the plan";

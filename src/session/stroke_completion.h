@@ -47,6 +47,11 @@ struct CompletionPass {
   double coverage_before = 0.0;
   double truth_coverage_before = 0.0;
   double truth_spurious_ink_before = 0.0;
+  // The drawn line farther than the tolerance from the plan (mm, the
+  // camera's and the truth's; compareDrawings' extra_length_mm): what a pass
+  // adds to it is ink that cannot be taken off.
+  double extra_length_before_mm = 0.0;
+  double truth_extra_length_before_mm = 0.0;
   std::vector<MissingStretch> stretches;
   double drawn_length_mm = 0.0;  // the pen-down length of the stretches drawn
   double time_s = 0.0;           // robot time of the pass, from its first move to its final picture
