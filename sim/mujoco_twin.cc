@@ -338,6 +338,14 @@ void MujocoTwin::waitForNextTick() {
     }
   }
   updateInk();
+  // The scenario's sheet move, once, with the pen off the paper.
+  const Perturbations& p = config_.perturbations;
+  if (!sheet_moved_ && p.sheet_move_time_s > 0 && d->time >= p.sheet_move_time_s && config_.workspace &&
+      truePenForce() == 0.0) {
+    sheet_moved_ = true;
+    moveSheetInPlane(Eigen::Vector2d(p.sheet_move_mm[0], p.sheet_move_mm[1]) / 1000.0,
+                     p.sheet_move_deg * M_PI / 180.0);
+  }
 }
 
 void MujocoTwin::read(RobotState& state) {

@@ -120,6 +120,7 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   cv::Mat drawCameraPicture();
 
   TwinConfig config_;
+  bool sheet_moved_ = false;  // the scenario's sheet move (Perturbations::sheet_move_time_s) is done
   std::unique_ptr<TwinScene> scene_;
   std::unique_ptr<Arm> left_;
   std::unique_ptr<Arm> right_;

@@ -23,19 +23,8 @@ Scenario circleMark(const char* controller) {
   return scenario;
 }
 
-DrawingRunResult draw(const Scenario& scenario) {
-  MujocoTwin twin(scenario.twin);
-  return runDrawing(scenario, planScenario(scenario), test::twinSetup(twin, twin));
-}
-
-double number(const DrawingRunResult& run, const char* key) {
-  const auto at = run.metrics.find(key);
-  if (at == run.metrics.end() || !at->is_number()) {
-    ADD_FAILURE() << key << " is not a number in metrics.json";
-    return std::nan("");
-  }
-  return at->get<double>();
-}
+DrawingRunResult draw(const Scenario& scenario) { return test::drawInTwin(scenario); }
+double number(const DrawingRunResult& run, const char* key) { return test::metric(run, key); }
 
 // A sheet believed 20-30 mm above the paper (drawn from the scenario's
 // seed): the position controller, which has no force to find the paper

@@ -19,19 +19,8 @@ Scenario fixture(const char* name) {
   return loadScenario(std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios/" + name + ".yaml");
 }
 
-DrawingRunResult draw(const Scenario& scenario) {
-  MujocoTwin twin(scenario.twin);
-  return runDrawing(scenario, planScenario(scenario), test::twinSetup(twin, twin));
-}
-
-double number(const DrawingRunResult& run, const char* key) {
-  const auto at = run.metrics.find(key);
-  if (at == run.metrics.end() || !at->is_number()) {
-    ADD_FAILURE() << key << " is not a number in metrics.json";
-    return std::nan("");
-  }
-  return at->get<double>();
-}
+DrawingRunResult draw(const Scenario& scenario) { return test::drawInTwin(scenario); }
+double number(const DrawingRunResult& run, const char* key) { return test::metric(run, key); }
 
 // m from p to the nearest point of the paths.
 double distanceTo(const SheetPolylines& paths, const Eigen::Vector2d& p) {

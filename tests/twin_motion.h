@@ -3,6 +3,9 @@
 // drawing run on the twin.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <functional>
 
 #include "control/joint_move.h"
@@ -21,6 +24,22 @@ inline DrawingRunSetup twinSetup(RobotBackend& robot, MujocoTwin& twin) {
   setup.poses = &twin.scene().poses();
   setup.truth = &twin;
   return setup;
+}
+
+// A scenario drawn in a twin of its own, start to finish.
+inline DrawingRunResult drawInTwin(const Scenario& scenario) {
+  MujocoTwin twin(scenario.twin);
+  return runDrawing(scenario, planScenario(scenario), twinSetup(twin, twin));
+}
+
+// A number of a run's metrics.json; a test failure and NaN when it is not one.
+inline double metric(const DrawingRunResult& run, const char* key) {
+  const auto at = run.metrics.find(key);
+  if (at == run.metrics.end() || !at->is_number()) {
+    ADD_FAILURE() << key << " is not a number in metrics.json";
+    return std::nan("");
+  }
+  return at->get<double>();
 }
 
 // Joint positions that put the right pen tip at a sheet point, height_m

@@ -133,6 +133,14 @@ struct Perturbations {
   // Relative error of the robot's own mass model (its gravity compensation),
   // each link's mass scaled by 1 + e, e uniform in [-error, +error].
   double gravity_model_mass_error = 0.04;
+  // A person moves the sheet (paper, dots and ink) in its own plane during
+  // the run: at sheet_move_time_s of the twin's time (0: never), at the
+  // first tick after it with the pen off the paper, by sheet_move_mm along
+  // the sheet's own x and y and sheet_move_deg about its normal through
+  // the drawing zone's centre (SheetInk::moveSheetInPlane).
+  double sheet_move_time_s = 0.0;
+  std::array<double, 2> sheet_move_mm{0.0, 0.0};
+  double sheet_move_deg = 0.0;
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -147,6 +155,9 @@ struct Perturbations {
     a.number("position_noise_sigma", position_noise_sigma, 0, 0.01);
     a.number("position_resolution", position_resolution, 0, 0.01);
     a.number("gravity_model_mass_error", gravity_model_mass_error, 0, 0.5);
+    a.number("sheet_move_time_s", sheet_move_time_s, 0, 3600);
+    a.numbers("sheet_move_mm", sheet_move_mm, -100, 100);
+    a.number("sheet_move_deg", sheet_move_deg, -30, 30);
   }
 };
 

@@ -276,6 +276,17 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
     }
   }
   addCompletion(m, result);
+  m["sheet_moves_seen"] = result.sheet_moves.size();
+  if (result.sheet_track_pictures > 0) {
+    m["sheet_track_pictures"] = result.sheet_track_pictures;
+    m["sheet_track_misses"] = result.sheet_track_misses;
+  }
+  if (!result.sheet_moves.empty()) {
+    const SheetMoveSeen& last = result.sheet_moves.back();
+    m["sheet_move_seen_mm"] = {last.shift.x() * 1000, last.shift.y() * 1000};
+    m["sheet_move_seen_deg"] = last.rotation * 180 / M_PI;
+    m["sheet_move_seen_time_s"] = last.time;
+  }
   m["sheet_estimate"] = result.sheet_method;
   m["touch_time_s"] = result.touch_time_s;
   if (result.touched) {

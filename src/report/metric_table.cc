@@ -377,6 +377,16 @@ std::vector<MetricInfo> buildTable() {
       Row("touch_points", "",
           "what the pen touched: dots (the sheet's three dots) or drawing (three points of the drawing's "
           "strokes, session.sheet_estimate.touch_points)"),
+      // Following the sheet between strokes (session.sheet_tracking).
+      Row("sheet_moves_seen", "", "moves of the sheet the hand camera saw between strokes (and followed)")
+          .lower()
+          .bound(),
+      Row("sheet_track_pictures", "", "hand camera pictures looked at between strokes; only with tracking"),
+      Row("sheet_track_misses", "", "those that did not show the four dots (the sheet taken as it was)"),
+      Row("sheet_move_seen_mm", "mm",
+          "[x, y] the sheet's move in its own plane since the drawing began, as last seen"),
+      Row("sheet_move_seen_deg", "deg", "its turn about the sheet's normal, as last seen"),
+      Row("sheet_move_seen_time_s", "s", "robot time of the picture that saw it"),
       // Completing the drawing (session.completion).
       Row("completion_passes", "",
           "passes that drew missing stretches again after the drawing (session.completion.passes at most)")

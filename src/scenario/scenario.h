@@ -20,6 +20,7 @@
 #include "session/final_picture.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
+#include "session/sheet_tracking.h"
 #include "session/stroke_completion.h"
 
 namespace baxter {
@@ -144,6 +145,7 @@ struct DrawingSetup {
   SheetSearchConfig sheet_search;              // where else the camera looks for the dots
   SheetEstimateChoice sheet_estimate;          // camera, touch, both or given
   CompletionConfig completion;                 // the missing stretches drawn again after the drawing
+  SheetTrackingConfig sheet_tracking;          // the sheet followed between strokes
 
   // The session's own fields (the scenario's "session" section).
   template <class Archive>
@@ -154,6 +156,7 @@ struct DrawingSetup {
     a.object("sheet_search", sheet_search);
     a.object("sheet_estimate", sheet_estimate);
     a.object("completion", completion);
+    a.object("sheet_tracking", sheet_tracking);
   }
 };
 

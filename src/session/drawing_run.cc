@@ -85,6 +85,7 @@ SessionConfig sessionConfig(const DrawingSetup& setup, const JointPoses& poses) 
   config.touch_controller.type = setup.sheet_estimate.touch_controller;
   if (poses.has("final_picture")) config.final_picture_seed = poses.get("final_picture").left;
   config.completion = setup.completion;
+  config.sheet_tracking = setup.sheet_tracking;
   config.completion_timing = strokePlanConfig(setup).timing;
   if (setup.completion.max_speed > 0) config.completion_timing.max_drawing_speed = setup.completion.max_speed;
   config.sheet = setup.sheet;

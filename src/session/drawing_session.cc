@@ -15,6 +15,7 @@
 #include "planning/stroke_timing.h"
 #include "vision/haptic_sheet.h"
 #include "vision/pose_solver.h"
+#include "vision/sheet_pose.h"
 
 namespace baxter {
 
@@ -188,7 +189,8 @@ DrawingSession::DrawingSession(RobotBackend& robot, const RobotModel& model, Ses
       config_(std::move(config)),
       truth_(truth),
       pen_chain_(model.armChain("base", "right_pen_tip")),
-      camera_chain_(model.armChain("base", "left_hand_camera")) {}
+      camera_chain_(model.armChain("base", "left_hand_camera")),
+      track_dots_(config_.sheet_estimation.dots) {}
 
 void DrawingSession::hold(double seconds) {
   RobotState state;
@@ -483,19 +485,74 @@ void DrawingSession::penUpAndStop(const Eigen::Isometry3d& rMo) {
   moveRightArmTo(solution.converged ? solution.q : state.right.position, {}, "safe stop");
 }
 
+bool DrawingSession::trackSheet(SessionResult& result, Eigen::Isometry3d& rMo, const RobotState& state) {
+  ++result.sheet_track_pictures;
+  CameraFrame picture;
+  if (!robot_.grabLeftHandImage(picture) || track_dots_.process(picture.image) < 4) {
+    ++result.sheet_track_misses;  // the dots hidden (the arm, the hand): the sheet as it was
+    return false;
+  }
+  SheetPoseEstimator estimator(config_.sheet.dotCenters());
+  const SheetPoseEstimate pose = estimator.estimate(track_dots_.dots(), picture.intrinsics);
+  if (!pose.valid || pose.residual_px > config_.sheet_estimation.max_residual_px) {
+    ++result.sheet_track_misses;
+    track_dots_.reset();
+    return false;
+  }
+  const Eigen::Isometry3d seen = camera_chain_.tipPose(state.left.position) * pose.cMo;
+  if (!have_track_reference_) {  // the sheet where the drawing began
+    have_track_reference_ = true;
+    track_reference_ = seen;
+    return false;
+  }
+  // The move since, in the sheet's plane (the camera's estimate of the
+  // plane itself is not the touched one's), and what of it is new.
+  const Eigen::Isometry3d moved = track_reference_.inverse() * seen;
+  const Eigen::Vector2d shift = moved.translation().head<2>();
+  const double rotation = std::atan2(moved.linear()(1, 0), moved.linear()(0, 0));
+  Eigen::Isometry3d in_plane = Eigen::Isometry3d::Identity();
+  in_plane.translation() << shift, 0.0;
+  in_plane.linear() = Eigen::AngleAxisd(rotation, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d change = track_applied_.inverse() * in_plane;
+  const double turned = std::abs(std::atan2(change.linear()(1, 0), change.linear()(0, 0)));
+  if (change.translation().head<2>().norm() < config_.sheet_tracking.min_shift &&
+      turned * 180 / M_PI < config_.sheet_tracking.min_rotation_deg)
+    return false;
+  SheetMoveSeen seen_move;
+  seen_move.time = state.time;
+  seen_move.first_tick = result.log.size();
+  seen_move.shift = shift;
+  seen_move.rotation = rotation;
+  seen_move.before = rMo;
+  rMo = rMo * change;  // the estimate as the drawing began, moved as the sheet was
+  track_applied_ = in_plane;
+  seen_move.rMo = rMo;
+  result.sheet.rMo = rMo;
+  result.sheet_moves.push_back(seen_move);
+  return true;
+}
+
 bool DrawingSession::drawTrajectory(const PenTrajectory& trajectory, DrawingController& controller,
                                     const Eigen::Isometry3d& rMo, SessionResult& result,
                                     const std::function<void(const SessionProgress&)>& progress,
                                     const std::string& phase) {
-  const PoseSolution first =
-      solvePose(pen_chain_, penPose(trajectory.samples.front(), rMo), config_.initial_pose.right);
-  moveRightArmTo(first.q, progress, "approach");
+  Eigen::Isometry3d drawn_on = rMo;  // the sheet as the drawing goes on (a moved sheet followed)
+  const bool tracking = config_.sheet_tracking.between_strokes;
   RobotState state;
+  if (tracking) {  // the right arm out of the camera's view: the sheet as it is
+    moveRightArmTo(config_.initial_pose.right, progress, "sheet check");
+    readChecked(state);
+    trackSheet(result, drawn_on, state);
+  }
+  const PoseSolution first =
+      solvePose(pen_chain_, penPose(trajectory.samples.front(), drawn_on), config_.initial_pose.right);
+  moveRightArmTo(first.q, progress, "approach");
   readChecked(state);
   controller.start(robot_, state);
   ControlInput input;
   ControlOutput output;
-  input.rMo = rMo;
+  bool looked = true;  // at the sheet since the last stroke (the look above is the first stroke's)
+  input.rMo = drawn_on;
   input.period = robot_.controlPeriod();
   // Room in the log for every hold to run into its timeout, up to a
   // minute of holds in all (past that a long hold may grow the log).
@@ -521,7 +578,22 @@ bool DrawingSession::drawTrajectory(const PenTrajectory& trajectory, DrawingCont
   for (size_t i = 0; i < trajectory.samples.size();) {
     const PenSample& sample = trajectory.samples[i];
     readChecked(input.state);
-    input.target = toRobotFrame(sample, rMo);
+    // Before each stroke after the first, at rest above the paper: the right
+    // arm out of the hand camera's view (the initial pose), a look at the
+    // dots, and back above the stroke on the sheet where it is now.
+    looked = looked && !sample.drawing;
+    if (tracking && sample.settle && !looked) {
+      looked = true;
+      controller.stop(robot_);
+      moveRightArmTo(config_.initial_pose.right, progress, "sheet check");
+      readChecked(input.state);
+      if (trackSheet(result, drawn_on, input.state)) input.rMo = drawn_on;
+      const PoseSolution back = solvePose(pen_chain_, penPose(sample, drawn_on), config_.initial_pose.right);
+      moveRightArmTo(back.q, progress, "approach");
+      readChecked(input.state);
+      controller.start(robot_, input.state);
+    }
+    input.target = toRobotFrame(sample, drawn_on);
     bool hold_sample = false;
     if (sample.settle && config_.settle_distance > 0) {
       const double distance = (input.state.endpoint.pose.translation() - input.target.position).norm();
@@ -586,7 +658,7 @@ bool DrawingSession::drawTrajectory(const PenTrajectory& trajectory, DrawingCont
   drawing_since_ = kNotDrawing;
   if (updates_ > 0) result.controller_update_us_mean = update_us_total_ / static_cast<double>(updates_);
   controller.stop(robot_);
-  if (stopped) penUpAndStop(rMo);
+  if (stopped) penUpAndStop(drawn_on);
   return !stopped;
 }
 
@@ -714,14 +786,14 @@ SessionResult DrawingSession::run(const PenTrajectory& trajectory, DrawingContro
 
     // 6. Back to the initial pose, and the picture of the drawing.
     moveRightArmTo(config_.initial_pose.right, progress, "back to the initial pose");
-    if (!takeFinalPicture(rMo, result, progress)) {
+    if (!takeFinalPicture(result.sheet.rMo, result, progress)) {
       readChecked(state);
       return failed(SessionFailure::kNoFinalPicture,
                     "the hand camera gave no picture of the finished drawing");
     }
     // 6b. The missing stretches drawn again, as the camera sees them.
     if (drawn && config_.completion.passes > 0 &&
-        !completeDrawing(trajectory, controller, rMo, result, progress)) {
+        !completeDrawing(trajectory, controller, result.sheet.rMo, result, progress)) {
       readChecked(state);
       return failed(SessionFailure::kNoFinalPicture,
                     "the hand camera gave no picture of the drawing after a completion pass");
@@ -776,14 +848,21 @@ void DrawingSession::evaluate(SessionResult& result, const PenTrajectory& trajec
     result.expected_paths.back().push_back(sample.position.head<2>());
   }
   stroke = -2;
-  for (const SessionTick& tick : result.log) {
+  // Each tick in the sheet's frame as it was then (a moved sheet followed).
+  const std::vector<SheetMoveSeen>& moves = result.sheet_moves;
+  Eigen::Isometry3d tick_oMr = moves.empty() ? oMr : moves.front().before.inverse();
+  size_t next_move = 0;
+  for (size_t k = 0; k < result.log.size(); ++k) {
+    const SessionTick& tick = result.log[k];
+    while (next_move < moves.size() && moves[next_move].first_tick <= k)
+      tick_oMr = moves[next_move++].rMo.inverse();
     if (!tick.drawing) {
       stroke = -2;
       continue;
     }
     if (tick.stroke != stroke) result.planned_paths.emplace_back();
     stroke = tick.stroke;
-    result.planned_paths.back().push_back((oMr * tick.pen_position).head<2>());
+    result.planned_paths.back().push_back((tick_oMr * tick.pen_position).head<2>());
   }
   const FrontView& view = config.front_view;
   result.view = view;

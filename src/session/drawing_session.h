@@ -27,7 +27,9 @@
 #include "session/final_picture.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
+#include "session/sheet_tracking.h"
 #include "session/stroke_completion.h"
+#include "vision/dot_tracker.h"
 #include "vision/sheet_estimation.h"
 
 namespace baxter {
@@ -87,6 +89,7 @@ struct SessionConfig {
   // own timing, at the completion's speed.
   CompletionConfig completion;
   StrokeTimingConfig completion_timing;
+  SheetTrackingConfig sheet_tracking;  // the sheet followed between strokes
 };
 
 // One control tick as the logs keep it.
@@ -247,6 +250,12 @@ struct SessionResult {
   // the stretches are drawn there when it is at least
   // CompletionConfig::min_paper_offset off.
   double completion_paper_offset_mm = std::numeric_limits<double>::quiet_NaN();
+  // Following the sheet between strokes (SessionConfig::sheet_tracking): the
+  // pictures looked at, those that did not show the four dots, and each move
+  // seen (sheet.rMo is then the last one's).
+  int sheet_track_pictures = 0;
+  int sheet_track_misses = 0;
+  std::vector<SheetMoveSeen> sheet_moves;
 };
 
 class DrawingSession {
@@ -304,6 +313,12 @@ class DrawingSession {
   // followed by the controller and logged (phase names the progress). False
   // when the controller stopped it (result.completed false, stop_reason
   // set), the pen lifted 5 cm.
+  // Before a stroke (SessionConfig::sheet_tracking): the dots in the hand
+  // camera's picture and the sheet's move in its plane since the first such
+  // picture; when it has moved (more than the tracking's thresholds since
+  // the last move taken), rMo and result.sheet.rMo are moved with it, the
+  // move is recorded, and it returns true.
+  bool trackSheet(SessionResult& result, Eigen::Isometry3d& rMo, const RobotState& state);
   bool drawTrajectory(const PenTrajectory& trajectory, DrawingController& controller,
                       const Eigen::Isometry3d& rMo, SessionResult& result,
                       const std::function<void(const SessionProgress&)>& progress, const std::string& phase);
@@ -335,6 +350,12 @@ class DrawingSession {
   // drawing time of a session stopped on the way); NaN otherwise.
   static constexpr double kNotDrawing = std::numeric_limits<double>::quiet_NaN();
   double drawing_since_ = kNotDrawing;
+  // The sheet followed between strokes: the dots, the camera's first sight
+  // of the sheet and the move taken since.
+  DotTracker track_dots_;
+  bool have_track_reference_ = false;
+  Eigen::Isometry3d track_reference_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d track_applied_ = Eigen::Isometry3d::Identity();
   double update_us_total_ = 0.0;  // the controller's updates of the session, their computer time
   size_t updates_ = 0;
 };
