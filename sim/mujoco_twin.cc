@@ -84,6 +84,8 @@ struct MujocoTwin::Arm {
   JointVector reference_velocity = JointVector::Zero();  // velocity mode, after its lag
   JointVector integral = JointVector::Zero();
   JointVector gravity = JointVector::Zero();  // of the internal model, last tick
+  // rad, the encoders' calibration error (Perturbations::joint_offset_mrad).
+  JointVector joint_offset = JointVector::Zero();
   double last_command_time = 0.0;
   double speed_ratio = 0.3;
   bool commanded = false;
@@ -94,6 +96,9 @@ struct MujocoTwin::Arm {
     for (int i = 0; i < kArmJoints; ++i) q[i] = d->qpos[link_qpos[i]];
     return q;
   }
+  // What the joint encoders read (and Baxter's own joint loops servo on):
+  // the link positions plus the arm's calibration error.
+  JointVector measuredPositions(const mjData* d) const { return linkPositions(d) + joint_offset; }
   JointVector linkVelocities(const mjData* d) const {
     JointVector v;
     for (int i = 0; i < kArmJoints; ++i) v[i] = d->qvel[link_dof[i]];
@@ -106,7 +111,7 @@ struct MujocoTwin::Arm {
   }
   void holdCurrentPosition(const mjData* d) {
     mode = CommandMode::kPosition;
-    command = linkPositions(d);
+    command = measuredPositions(d);
     reference = command;
   }
 };
@@ -162,12 +167,16 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
 
   std::mt19937_64 model_rng(config_.seed * 7919 + 17);
   std::uniform_real_distribution<double> mass_error(-p.gravity_model_mass_error, p.gravity_model_mass_error);
+  // A stream of its own: the mass errors of a seed stay what they were.
+  std::mt19937_64 offset_rng(config_.seed * 104729 + 31);
+  std::uniform_real_distribution<double> joint_offset(-p.joint_offset_mrad, p.joint_offset_mrad);
   auto makeArm = [&](ArmSide side) {
     auto arm = std::make_unique<Arm>();
     arm->side = side;
     const std::string name = sideName(side);
     arm->nominal = scene_->robot().armChain("base", name + "_hand");
     for (double& s : arm->mass_scale) s = 1.0 + mass_error(model_rng);
+    for (int i = 0; i < kArmJoints; ++i) arm->joint_offset[i] = joint_offset(offset_rng) / 1000.0;
     arm->internal = arm->nominal.withMassScale(arm->mass_scale);
     arm->link_qpos = scene_->armQposAddresses(name);
     arm->link_dof = scene_->armDofAddresses(name);
@@ -237,7 +246,7 @@ void MujocoTwin::write(ArmSide side, const ArmCommand& command) {
   arm.command = limitedCommand(command, arm.limits);
   // Position and velocity modes start from where the arm is.
   if (mode_changed && command.mode != CommandMode::kTorque) {
-    arm.reference = arm.linkPositions(d);
+    arm.reference = arm.measuredPositions(d);
     arm.reference_velocity = arm.linkVelocities(d);
   }
   if (mode_changed) arm.integral.setZero();
@@ -247,8 +256,8 @@ void MujocoTwin::write(ArmSide side, const ArmCommand& command) {
 
 void MujocoTwin::updateGravityModels() {
   const mjData* d = scene_->data();
-  left_->gravity = left_->internal.gravityTorques(left_->linkPositions(d));
-  right_->gravity = right_->internal.gravityTorques(right_->linkPositions(d));
+  left_->gravity = left_->internal.gravityTorques(left_->measuredPositions(d));
+  right_->gravity = right_->internal.gravityTorques(right_->measuredPositions(d));
 }
 
 void MujocoTwin::jointControlStep(Arm& arm) {
@@ -272,14 +281,15 @@ void MujocoTwin::jointControlStep(Arm& arm) {
              d->time - arm.last_command_time > config_.command_timeout) {
     arm.commanded = false;  // keeps holding its last position command
   }
-  const JointVector q = arm.linkPositions(d);
+  const JointVector q_true = arm.linkPositions(d);
+  const JointVector q = q_true + arm.joint_offset;  // as the encoders read it
   const JointVector dq = arm.linkVelocities(d);
   JointVector torque;
   if (arm.mode == CommandMode::kTorque) {
     // The series elastic actuator servoes its spring torque on the command
     // plus gravity: gear friction and the motor's inertia are inside the loop.
     for (int i = 0; i < kArmJoints; ++i) {
-      const double deflection = d->qpos[arm.motor_qpos[i]] - q[i];
+      const double deflection = d->qpos[arm.motor_qpos[i]] - q_true[i];
       const double deflection_rate = d->qvel[arm.motor_dof[i]] - dq[i];
       const double wanted = arm.command[i] + arm.gravity[i];
       const double spring = arm.stiffness[i] * deflection;
@@ -314,7 +324,9 @@ void MujocoTwin::jointControlStep(Arm& arm) {
       }
       const double motor_target = arm.reference[i] + arm.gravity[i] / arm.stiffness[i] + arm.integral[i] -
                                   g.link_damping[i] * (dq[i] - feed_velocity[i]) / arm.stiffness[i];
-      torque[i] = g.motor_stiffness[i] * (motor_target - d->qpos[arm.motor_qpos[i]]) +
+      // The motor's encoder shares the link's calibration error.
+      const double motor = d->qpos[arm.motor_qpos[i]] + arm.joint_offset[i];
+      torque[i] = g.motor_stiffness[i] * (motor_target - motor) +
                   g.motor_damping[i] * (feed_velocity[i] - d->qvel[arm.motor_dof[i]]) + arm.gravity[i];
     }
   }
@@ -358,7 +370,7 @@ void MujocoTwin::read(RobotState& state) {
   const bool noisy_position = config_.perturbations.position_noise_sigma > 0;
   for (Arm* arm : {left_.get(), right_.get()}) {
     ArmJointState& out = arm->side == ArmSide::kLeft ? state.left : state.right;
-    out.position = arm->linkPositions(d);
+    out.position = arm->measuredPositions(d);
     out.velocity = arm->linkVelocities(d);
     // The sensor measures the deflection; the robot turns it into torque
     // with the stiffness it believes.

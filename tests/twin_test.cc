@@ -495,6 +495,34 @@ TEST(Twin, JointPositionsAreReadInTheStepsOfBaxtersEncoders) {
 namespace baxter {
 namespace {
 
+// The encoders' calibration error (perturbations.joint_offset_mrad): each
+// joint reads its true position plus an offset drawn from the seed, and
+// Baxter's joint loops servo on those readings, so that a held position
+// command is read back as commanded with the true joints off by the
+// offsets.
+TEST(Twin, JointOffsetsAreReadAndServoedOnAsBaxtersOwnLoopsWould) {
+  TwinConfig config;
+  config.perturbations.position_resolution = 0.0;
+  config.perturbations.joint_offset_mrad = 5.0;
+  MujocoTwin twin{config};
+  const JointVector target = rightPosition(twin);
+  for (int t = 0; t < 1500; ++t) {
+    twin.write(ArmSide::kRight, {CommandMode::kPosition, target});
+    twin.waitForNextTick();
+  }
+  const JointVector offset = rightPosition(twin) - twin.scene().armPositions("right");
+  EXPECT_LE(offset.cwiseAbs().maxCoeff(), 0.005 + 1e-12);
+  EXPECT_GT(offset.cwiseAbs().maxCoeff(), 0.001) << "drawn offsets, not zero";
+  EXPECT_LT((rightPosition(twin) - target).cwiseAbs().maxCoeff(), 0.002) << "held where commanded, as read";
+  // The same seed draws the same offsets; without the perturbation none.
+  MujocoTwin again{config};
+  EXPECT_LT(((rightPosition(again) - again.scene().armPositions("right")) - offset).cwiseAbs().maxCoeff(),
+            1e-9);
+  config.perturbations.joint_offset_mrad = 0.0;
+  MujocoTwin none{config};
+  EXPECT_EQ(rightPosition(none), none.scene().armPositions("right"));
+}
+
 TEST(Twin, AnEmptySceneHasNothingForThePenToTouch) {
   TwinConfig config;
   config.workspace = false;

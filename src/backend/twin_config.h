@@ -133,6 +133,11 @@ struct Perturbations {
   // Relative error of the robot's own mass model (its gravity compensation),
   // each link's mass scaled by 1 + e, e uniform in [-error, +error].
   double gravity_model_mass_error = 0.04;
+  // mrad, the joint encoders' calibration error: each joint of each arm
+  // reads its true position plus an offset uniform in [-this, +this],
+  // drawn from the seed (Baxter's own joint loops servo on the same
+  // readings, so the arm stands off by it where commanded).
+  double joint_offset_mrad = 0.0;
   // A person moves the sheet (paper, dots and ink) in its own plane during
   // the run: at sheet_move_time_s of the twin's time (0: never), at the
   // first tick after it with the pen off the paper, by sheet_move_mm along
@@ -155,6 +160,7 @@ struct Perturbations {
     a.number("position_noise_sigma", position_noise_sigma, 0, 0.01);
     a.number("position_resolution", position_resolution, 0, 0.01);
     a.number("gravity_model_mass_error", gravity_model_mass_error, 0, 0.5);
+    a.number("joint_offset_mrad", joint_offset_mrad, 0, 50);
     a.number("sheet_move_time_s", sheet_move_time_s, 0, 3600);
     a.numbers("sheet_move_mm", sheet_move_mm, -100, 100);
     a.number("sheet_move_deg", sheet_move_deg, -30, 30);
