@@ -245,6 +245,13 @@ TEST(SvgStrokes, DeepOrHugeDocumentsAreRefusedBeforeParsing) {
   deep += "<path d=\"M0 0 L1 1\"/>";
   for (int i = 0; i < 100000; ++i) deep += "</g>";
   EXPECT_EQ(errorOf([&] { parse(deep); }), "test.svg: elements are nested deeper than 256 levels");
+  // A stray quote outside an attribute value (the parser reads past it)
+  // hides no tag from the count (a fuzzer's find, 17,750 levels deep:
+  // tests/fuzz/regressions/svg_fuzz/nested_groups_after_a_stray_quote.svg).
+  std::string stray = "<g><'><g a=\"x\">";
+  for (int i = 0; i < 1000; ++i) stray += "<g>";
+  stray += "<g'>\"<path d=\"M0 0 L1 1\"/>";
+  EXPECT_EQ(errorOf([&] { parse(stray); }), "test.svg: elements are nested deeper than 256 levels");
   std::string many;
   for (int i = 0; i < 200001; ++i) many += "<path d=\"M0 0 L1 1\"/>";
   EXPECT_EQ(errorOf([&] { parse(many); }), "test.svg: more than 200000 elements");

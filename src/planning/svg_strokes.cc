@@ -395,18 +395,22 @@ void checkSvgStructure(const std::string& text, const std::string& source_name) 
       if (depth > 0) --depth;
       skipPast(">");
     } else {
-      // A start tag: to its '>' outside quotes; "/>" closes it at once.
-      char quote = 0;
+      // A start tag: to its '>' outside quoted attribute values; "/>"
+      // closes it at once. A quote opens a value only after an '=' (a
+      // stray quote elsewhere, which the parser reads past, would hide
+      // every tag up to the next one from the count).
+      char quote = 0, last = 0;  // last: the tag's previous character other than a space
       size_t i = at + 1;
       for (; i < size; ++i) {
         const char c = text[i];
         if (quote) {
           if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
+        } else if ((c == '"' || c == '\'') && last == '=') {
           quote = c;
         } else if (c == '>') {
           break;
         }
+        if (!quote && c != ' ' && c != '\t' && c != '\n' && c != '\r') last = c;
       }
       if (i >= size) return;
       if (++elements > kMaxSvgElements) {
