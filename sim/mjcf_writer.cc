@@ -294,7 +294,9 @@ class Writer {
     }
     for (const auto& child : link->child_links) {
       const urdf::JointConstSharedPtr& joint = child->parent_joint;
-      const Eigen::Isometry3d child_frame = frame * toIsometry(joint->parent_to_joint_origin_transform);
+      Eigen::Isometry3d child_frame = frame * toIsometry(joint->parent_to_joint_origin_transform);
+      if (child->name == kRightPenName)
+        child_frame = child_frame * Eigen::Translation3d(options_.pen_mount_error);
       if (joint->type == urdf::Joint::FIXED) {
         writeAttachments(out, child, child_frame, depth);
       } else if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {

@@ -28,6 +28,9 @@ struct MjcfOptions {
   SeriesElasticConfig actuators;
   // Where the real hand camera sits in its nominal frame (mounting error).
   Eigen::Isometry3d camera_mount_error = Eigen::Isometry3d::Identity();
+  // m, where the real pen sits in its nominal frame (right_pen): the pen
+  // held off its model in the gripper.
+  Eigen::Vector3d pen_mount_error = Eigen::Vector3d::Zero();
   // Sliding friction of the felt tip on the paper.
   double pen_friction = 0.3;
   PenContactConfig pen_contact;
@@ -59,6 +62,7 @@ inline constexpr const char* kPaperTextureName = "paper";
 // Names of Baxter's three cameras and of the overview camera in the
 // generated model (a camera takes its URDF link's name).
 inline constexpr const char* kLeftHandCameraName = "left_hand_camera";
+inline constexpr const char* kRightPenName = "right_pen";
 inline constexpr const char* kRightHandCameraName = "right_hand_camera";
 inline constexpr const char* kHeadCameraName = "head_camera";
 inline constexpr const char* kOverviewCameraName = "overview";

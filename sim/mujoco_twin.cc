@@ -147,6 +147,7 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   true_sensor_[2] = reported_sensor_[2] = headCameraIntrinsics();
   true_camera_[2] = reported_camera_[2] = headCameraIntrinsics();
   options.mjcf.camera_mount_error = mountError(p);
+  options.mjcf.pen_mount_error = p.pen_tip_offset_mm / 1000.0;
   options.mjcf.pen_friction = p.pen_friction;
   options.mjcf.pen_contact = config_.pen_contact;
   // The first picture is wanted a second or two of robot time after the
@@ -195,8 +196,12 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   right_ = makeArm(ArmSide::kRight);
   // The robot's model of the drawing arm out to the pen tip, with the same
   // mass errors as its gravity model.
-  true_pen_chain_ = scene_->robot().armChain("base", "right_pen_tip");
-  right_pen_chain_ = true_pen_chain_.withMassScale(right_->mass_scale);
+  const ArmChain model_pen_chain = scene_->robot().armChain("base", "right_pen_tip");
+  right_pen_chain_ = model_pen_chain.withMassScale(right_->mass_scale);
+  // The tip frame turns with the pen's (right_pen_tip_joint has no
+  // rotation): the offset, in the pen's frame, moves the tip by as much.
+  true_pen_chain_ = model_pen_chain.withTip(
+      "right_pen_tip", model_pen_chain.lastJointToTip() * Eigen::Translation3d(p.pen_tip_offset_mm / 1000.0));
 
   scene_->resetToPose(config_.initial_pose);
   mjData* d = scene_->data();
@@ -487,6 +492,16 @@ bool MujocoTwin::takeCameraImage(CameraFrame& frame, TwinCamera* camera) {
 }
 
 Eigen::Isometry3d MujocoTwin::trueSheetPose() const { return sheet_pose_; }
+
+Eigen::Isometry3d MujocoTwin::trueHandCameraMount() const {
+  const RobotModel& robot = scene_->robot();
+  return robot.joint(robot.link(kLeftHandCameraName).parent_joint).parent_to_joint *
+         mountError(config_.perturbations);
+}
+
+Eigen::Vector3d MujocoTwin::truePenTipOffset() const {
+  return config_.perturbations.pen_tip_offset_mm / 1000.0;
+}
 
 Eigen::Vector3d MujocoTwin::truePenTip() const {
   return true_pen_chain_.tipPose(right_->linkPositions(scene_->data())).translation();

@@ -60,6 +60,8 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
 
   // SimulationTruth
   Eigen::Isometry3d trueSheetPose() const override;
+  Eigen::Isometry3d trueHandCameraMount() const override;
+  Eigen::Vector3d truePenTipOffset() const override;
   double truePenForce() const override { return pen_force_; }
   Eigen::Vector3d truePenTipInSheet() const override;
   const cv::Mat& inkImage() const override { return ink_; }

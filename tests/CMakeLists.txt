@@ -185,7 +185,7 @@ if(BAXTER_WITH_MUJOCO AND TARGET baxter-draw)
   # The command line's refusals exit 1, as the help says (not CLI11's own
   # 104-109), with the reason; a misspelt command is named as one.
   baxter_expect(cli_errors.misspelt_command 1
-                "unknown command 'rnu' \\(commands: camera, strokes, run, report, compare, sweep, sweep-task, sweep-status, sweep-collect, play\\)" rnu x.yaml)
+                "unknown command 'rnu' \\(commands: camera, strokes, run, calibrate, report, compare, sweep, sweep-task, sweep-status, sweep-collect, play\\)" rnu x.yaml)
   baxter_expect(cli_errors.no_command 1 "A subcommand is required")
   baxter_expect(cli_errors.help_is_not_an_error 0 "^$" --help)
   baxter_expect(cli_errors.unknown_option 1 "not expected: --nope" run x.yaml --nope)

@@ -277,5 +277,67 @@ TEST_F(CommandsTest, SigtermStopsCompareAndItsRuns) {
   EXPECT_NE(md.find("interrupted"), std::string::npos) << md;
 }
 
+// Calibrating the rig (the hand camera 10 mm and 2 degrees off its mount,
+// the pen 5 mm off): calibrate writes a file, a run with it lands the
+// circle in place where one without misses its bounds, run --calibrate
+// does both in one run and keeps the calibration's files in its folder;
+// a bad file and both options together are refused before any work.
+TEST_F(CommandsTest, ACalibrationFileOrACalibrationFirstLandsTheDrawingInPlace) {
+  const std::string scenario = kFixtures + "/calibration_mount_and_pen.yaml";
+  const fs::path calibrated = root_ / "calibration";
+  ASSERT_EQ(run({"calibrate", scenario, "--out", calibrated.string(), "--quiet"}, "calibrate").exit_code, 0)
+      << log("calibrate");
+  EXPECT_NE(log("calibrate").find("calibration.yaml: the hand camera"), std::string::npos)
+      << log("calibrate");
+  for (const char* file :
+       {"calibration.yaml", "calibration.json", "calibration_marks.png", "calibration_views.png"})
+    EXPECT_TRUE(fs::exists(calibrated / file)) << file;
+  EXPECT_TRUE(isResultFolder(calibrated.string()));
+  const nlohmann::json figures =
+      nlohmann::json::parse(readTextFile((calibrated / "calibration.json").string(), "json"));
+  EXPECT_EQ(figures["calibrated"], true);
+  EXPECT_LT(figures["calibration_pen_tip_error_across_mm"].get<double>(), 1.5);
+
+  const fs::path with = root_ / "with";
+  EXPECT_EQ(run({"run", scenario, "--out", with.string(), "--quiet", "--calibration",
+                 (calibrated / "calibration.yaml").string()},
+                "with")
+                .exit_code,
+            0)
+      << log("with");
+  EXPECT_EQ(readMetrics(with)["calibration_applied"], true);
+  EXPECT_LT(readMetrics(with)["truth_drawing_offset_mm"].get<double>(), 1.5);
+  const fs::path without = root_ / "without";
+  EXPECT_EQ(run({"run", scenario, "--out", without.string(), "--quiet"}, "without").exit_code, 2)
+      << log("without");
+  EXPECT_GT(readMetrics(without)["truth_drawing_offset_mm"].get<double>(), 10.0);
+
+  const fs::path first = root_ / "first";
+  EXPECT_EQ(run({"run", scenario, "--out", first.string(), "--quiet", "--calibrate"}, "first").exit_code, 0)
+      << log("first");
+  for (const char* file : {"calibration.yaml", "calibration_marks.png", "drawn.png"})
+    EXPECT_TRUE(fs::exists(first / file)) << file;
+  const nlohmann::json m = readMetrics(first);
+  EXPECT_LT(m["truth_drawing_offset_mm"].get<double>(), 1.5);
+  // The marks are on the sheet, blanked where the drawing is judged.
+  EXPECT_LT(m["truth_spurious_ink"].get<double>(), 0.01);
+  for (const auto& entry : fs::directory_iterator(root_))
+    EXPECT_EQ(entry.path().filename().string().find(".calibration-"), std::string::npos) << entry.path();
+
+  std::ofstream(root_ / "bad.yaml") << "hand_camera_xyz_mm: [1, 2]\n";
+  EXPECT_EQ(run({"run", scenario, "--out", (root_ / "bad").string(), "--calibration",
+                 (root_ / "bad.yaml").string()},
+                "bad")
+                .exit_code,
+            1);
+  EXPECT_NE(log("bad").find("bad.yaml:1: hand_camera_xyz_mm"), std::string::npos) << log("bad");
+  EXPECT_FALSE(fs::exists(root_ / "bad"));
+  EXPECT_EQ(run({"run", scenario, "--calibrate", "--calibration", (calibrated / "calibration.yaml").string()},
+                "both")
+                .exit_code,
+            1);
+  EXPECT_NE(log("both").find("excludes"), std::string::npos) << log("both");
+}
+
 }  // namespace
 }  // namespace baxter

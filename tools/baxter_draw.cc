@@ -165,6 +165,44 @@ int main(int argc, char** argv) {
   run->add_flag("--yes", ro.yes, "ros: the robot may move without asking (otherwise asked on the terminal)");
   run->add_flag("--dry-run", ro.dry_run, "ros: everything but sending commands (the robot does not move)");
   run->add_option("--master", ro.master_uri, "ros: the ROS master URI, instead of ROS_MASTER_URI");
+  auto* calibration_option =
+      run->add_option(
+             "--calibration", ro.calibration_file,
+             "a calibration file (calibrate's calibration.yaml): the hand camera's mount and the pen's tip "
+             "the drawing runs with")
+          ->check(CLI::ExistingFile);
+  run->add_flag(
+         "--calibrate", ro.calibrate,
+         "calibrate the hand camera and the pen first, in the same run (small circles drawn around the "
+         "drawing, on the same sheet; blanked where the drawing is judged)")
+      ->excludes(calibration_option);
+
+  baxter::RunOptions& co = command.calibrate;
+  int calibrate_seed = 0;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate",
+      "Calibrate the rig by drawing: the hand camera looks at the sheet from several poses of the left\n"
+      "arm (its mount, eye in hand), then the pen draws small circles at known places and the camera\n"
+      "finds them (the pen tip's offset). Writes calibration.yaml (for run --calibration), "
+      "calibration.json,\n"
+      "calibration_views.png and calibration_marks.png into the output folder. Exit status 0 when\n"
+      "calibrated, 1 when not (calibration.json says why).");
+  calibrate
+      ->add_option("SCENARIO", co.scenario_path,
+                   "scenario file (YAML): its sheet, controller and "
+                   "session.calibration")
+      ->required();
+  calibrate->add_option("--out", co.out_dir, "output folder (default out/NAME-calibration)");
+  auto* calibrate_seed_option =
+      calibrate->add_option("--seed", calibrate_seed, "seed of the twin, instead of the scenario's")
+          ->check(CLI::Range(0, 1 << 30));
+  calibrate->add_option("--backend", co.backend, "sim (the MuJoCo twin) or ros (the robot)")
+      ->check(CLI::IsMember({"sim", "ros"}))
+      ->capture_default_str();
+  calibrate->add_flag("--quiet", co.quiet, "no progress line");
+  calibrate->add_flag("--yes", co.yes,
+                      "ros: the robot may move without asking (otherwise asked on the terminal)");
+  calibrate->add_option("--master", co.master_uri, "ros: the ROS master URI, instead of ROS_MASTER_URI");
 
   CLI::App* report = app.add_subcommand(
       "report",
@@ -302,6 +340,9 @@ int main(int argc, char** argv) {
   if (*seed_option) ro.seed = seed;
   if (run->parsed() && ro.out_dir.empty())
     ro.out_dir = "out/" + std::filesystem::path(ro.scenario_path).stem().string();
+  if (*calibrate_seed_option) co.seed = calibrate_seed;
+  if (calibrate->parsed() && co.out_dir.empty())
+    co.out_dir = "out/" + std::filesystem::path(co.scenario_path).stem().string() + "-calibration";
   po.opponent_given = opponent_option->count() > 0;
   command.name = app.get_subcommands().front()->get_name();
   try {

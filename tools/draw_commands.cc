@@ -117,6 +117,37 @@ int runCommand(const DrawCommand& c) {
     for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";
     return outcome.exitStatus();
   }
+  if (c.name == "calibrate") {
+    const RunOutcome outcome = calibrateScenario(c.calibrate);
+    const nlohmann::json& m = outcome.metrics;
+    if (!m.value("calibrated", false)) {
+      std::cerr << "baxter-draw: the rig was not calibrated: " << m.value("failure", std::string("unknown"))
+                << " (what was seen is in " << outcome.out_dir << ")\n";
+      return 1;
+    }
+    auto number = [&](const char* key) { return m.value(key, 0.0); };
+    const auto& pen = m["calibration_pen_tip_offset_mm"];
+    char line[400];
+    std::snprintf(
+        line, sizeof line,
+        "%s/calibration.yaml: the hand camera %.1f mm and %.2f deg from the model's mount (%d views, the "
+        "sheet within %.2f mm and %.2f deg over them), the pen tip %.2f/%.2f mm across the pen (%d marks, "
+        "within %.2f mm); %.1f s robot time in %.1f s",
+        outcome.out_dir.c_str(), number("calibration_camera_change_mm"),
+        number("calibration_camera_change_deg"), m.value("calibration_views", 0),
+        number("calibration_sheet_spread_mm"), number("calibration_sheet_spread_deg"),
+        pen.at(0).get<double>(), pen.at(1).get<double>(), m.value("calibration_marks", 0),
+        number("calibration_marks_residual_mm"), number("robot_time_s"), number("wall_time_s"));
+    std::cout << line << "\n";
+    if (m.contains("calibration_camera_error_mm"))
+      std::printf(
+          "  the twin's truth: the mount %.2f mm and %.2f deg off (before: %.2f mm, %.2f deg), the pen tip "
+          "%.2f mm across the pen (before: %.2f mm)\n",
+          number("calibration_camera_error_mm"), number("calibration_camera_error_deg"),
+          number("calibration_camera_error_before_mm"), number("calibration_camera_error_before_deg"),
+          number("calibration_pen_tip_error_across_mm"), number("calibration_pen_tip_error_before_mm"));
+    return 0;
+  }
   if (c.name == "report") {
     const RunOutcome outcome = reportFromBag(c.report_bag, c.report_out);
     std::cout << outcomeLine(outcome)

@@ -45,6 +45,7 @@ struct DrawCommand {
   std::string camera_pose = "drawing_ready";
   StrokesOptions strokes;
   RunOptions run;
+  RunOptions calibrate;  // calibrate: the scenario, folder, seed and backend as run takes them
   // report
   std::string report_bag, report_out;
   // compare

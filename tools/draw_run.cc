@@ -20,6 +20,7 @@
 #include "io/result_folder.h"
 #include "io/text_file.h"
 #include "model/model_files.h"
+#include "report/calibration_report.h"
 #include "report/drawing_report.h"
 #include "session/drawing_run.h"
 #include "sweep/sweep_plan.h"
@@ -94,6 +95,16 @@ void stampWallTime(nlohmann::json& metrics, double wall_time_s) {
   metrics["real_time_factor"] = wall_time_s > 0 ? sim / wall_time_s : 0.0;
 }
 
+// Where run --calibrate keeps the calibration's files until they go into
+// the run's folder: beside it, named by the process.
+std::string calibrationFolderFor(const std::string& target) {
+  const fs::path out(target);
+  const fs::path kept = (out.has_parent_path() ? out.parent_path() : fs::path(".")) /
+                        (out.filename().string() + ".calibration-" + std::to_string(getpid()));
+  fs::create_directories(kept);
+  return kept.string();
+}
+
 }  // namespace
 
 // Seconds since this process started, by its start time in /proc/self/stat
@@ -166,8 +177,11 @@ RunOutcome runScenario(const RunOptions& options) {
     scenario.planning.landing_timeout = 0.0;  // nor on each first point for a force that cannot come
     scenario.effective["planning"]["landing_timeout"] = 0.0;
   }
-  // The folder is checked before any work, so that nothing is lost.
+  // The folder and the calibration file are checked before any work, so
+  // that nothing is lost.
   const std::string target = checkResultTarget(options.out_dir);
+  std::optional<RigCalibration> calibration;
+  if (!options.calibration_file.empty()) calibration = loadRigCalibration(options.calibration_file);
   std::map<std::string, double> phases;
   auto lap = Clock::now();
   // Starting the program, loading its libraries and the scenario.
@@ -197,6 +211,7 @@ RunOutcome runScenario(const RunOptions& options) {
   }
   RunOutcome outcome;
   std::map<std::string, std::string> files;
+  std::string calibration_kept;  // run --calibrate's files, until they are in the folder
   DrawingRunResult run;
   try {
     std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
@@ -208,6 +223,24 @@ RunOutcome runScenario(const RunOptions& options) {
     setup.poses = &backend->poses();
     setup.truth = backend->truth();
     setup.progress = std::ref(progress);
+    if (options.calibrate) {
+      // The rig first, its marks around the drawing; the files go into the
+      // run's folder with the rest.
+      const RigCalibrationRun calibrated = calibrateForScenario(
+          scenario, setup, calibrationMarkPlacesAround(scenario.calibration, plan.strokes, scenario.sheet));
+      mark("calibrate");
+      const std::string kept = calibration_kept = calibrationFolderFor(target);
+      const nlohmann::json figures = calibrationFigures(calibrated, setup.truth);
+      for (const std::string& name : writeCalibrationFiles(kept, calibrated, scenario.calibration, figures))
+        files[name] = (fs::path(kept) / name).string();
+      if (!calibrated.calibrated)
+        throw std::runtime_error("the rig's calibration failed: " + calibrated.failure +
+                                 " (its pictures are in " + kept + ")");
+      calibration = calibrated.calibration;
+      for (const CalibrationMark& m : calibrated.marks)
+        setup.blanked_marks.push_back(m.found ? m.seen : m.planned);
+    }
+    if (calibration) setup.calibration = &*calibration;
     run = runDrawing(scenario, std::move(plan), setup);
     mark("session");
     backend->finishDrawing(run, run.metrics, files);
@@ -242,6 +275,59 @@ RunOutcome runScenario(const RunOptions& options) {
   outcome.metrics =
       writeRunOutputs(folder.path(), run.session, std::move(outcome.metrics), run.context, stamp);
   folder.finish(resultState(run.session));
+  if (!calibration_kept.empty()) {
+    std::error_code error;
+    fs::remove(calibration_kept, error);  // empty now: its files are in the folder
+  }
+  outcome.out_dir = target;
+  return outcome;
+}
+
+RunOutcome calibrateScenario(const RunOptions& options) {
+  const auto wall_start = Clock::now();
+  Scenario scenario = loadScenario(options.scenario_path);
+  if (options.seed) {
+    scenario.twin.seed = static_cast<std::uint64_t>(*options.seed);
+    scenario.effective["seed"] = *options.seed;
+  }
+  const std::string target = checkResultTarget(options.out_dir);
+  BackendOptions backend_options;
+  backend_options.twin = scenario.twin;
+  backend_options.control_period = scenario.control_period;
+  backend_options.master_uri = options.master_uri;
+  backend_options.dry_run = options.dry_run;
+  backend_options.yes = options.yes;
+  backend_options.quiet = options.quiet;
+  backend_options.motion_plan =
+      "calibrate the hand camera (left arm) and the pen (right arm, drawing " +
+      std::to_string(calibrationMarkPlaces(scenario.calibration, Eigen::Vector2d::Zero()).size()) +
+      " small circles) for '" + scenario.name + "'";
+  std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
+  ProgressLine progress(options.quiet);
+  DrawingRunSetup setup;
+  setup.robot = &backend->robot();
+  setup.model = &backend->model();
+  setup.poses = &backend->poses();
+  setup.truth = backend->truth();
+  setup.progress = std::ref(progress);
+  const Eigen::Vector2d centre =
+      Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
+  const RigCalibrationRun run =
+      calibrateForScenario(scenario, setup, calibrationMarkPlaces(scenario.calibration, centre));
+  RunOutcome outcome;
+  outcome.metrics = calibrationFigures(run, setup.truth);
+  outcome.metrics["backend"] = setup.robot->description();
+  outcome.metrics["scenario"] = scenario.name;
+  outcome.metrics["seed"] = scenario.twin.seed;
+  outcome.metrics["completed"] = run.calibrated;
+  outcome.metrics["passed"] = run.calibrated;
+  if (!run.calibrated) outcome.metrics["stop_reason"] = run.failure;
+  ResultFolder folder(target);
+  writeTextFileAtomically((fs::path(folder.path()) / "scenario.yaml").string(),
+                          effectiveScenarioText(scenario));
+  stampWallTime(outcome.metrics, secondsSinceProcessStart(wall_start));
+  writeCalibrationFiles(folder.path(), run, scenario.calibration, outcome.metrics);
+  folder.finish(run.calibrated ? ResultState::kComplete : ResultState::kFailed);
   outcome.out_dir = target;
   return outcome;
 }

@@ -21,6 +21,11 @@ struct RunOptions {
   bool yes = false;        // the robot may move without asking
   bool dry_run = false;    // ROS: everything but sending commands
   std::string master_uri;  // ROS: instead of ROS_MASTER_URI
+  // A calibration file (baxter-draw calibrate's calibration.yaml) the
+  // drawing runs with; or, with calibrate, the rig calibrated first in the
+  // same run, its marks around the drawing on the same sheet.
+  std::string calibration_file;
+  bool calibrate = false;
   // sim, for the benchmark: every physics step's motor torques (BackendOptions).
   std::vector<double>* motor_torques = nullptr;
 };
@@ -38,6 +43,12 @@ struct RunOutcome {
 // one line on any error (before any work when the output folder is not
 // ours to write).
 RunOutcome runScenario(const RunOptions& options);
+
+// The calibrate command: the rig calibrated as the scenario says (its
+// session.calibration, on its sheet, backend and seed as run takes them),
+// calibration.yaml, calibration.json and the pictures written into
+// options.out_dir. Exit status 0 calibrated, 1 not (the files say why).
+RunOutcome calibrateScenario(const RunOptions& options);
 
 // The report command: the pictures, plots, metrics and report of a drawing
 // recorded on the robot (run.bag of a ROS run), into out_dir.

@@ -22,6 +22,12 @@ class SimulationTruth {
 
   // rMo: the true pose of the sheet frame in the robot base frame.
   virtual Eigen::Isometry3d trueSheetPose() const = 0;
+  // The hand camera's true mount: the left hand camera's optical frame in
+  // the frame of the link it is mounted on (the URDF's left_hand_camera
+  // joint as it truly is).
+  virtual Eigen::Isometry3d trueHandCameraMount() const = 0;
+  // The pen's true tip from the model's, in the pen's frame, m.
+  virtual Eigen::Vector3d truePenTipOffset() const = 0;
   // The normal force of the pen tip on the paper now, N (0 without contact).
   virtual double truePenForce() const = 0;
   // The true pen tip position in the sheet frame, m.

@@ -146,6 +146,11 @@ struct Perturbations {
   double sheet_move_time_s = 0.0;
   std::array<double, 2> sheet_move_mm{0.0, 0.0};
   double sheet_move_deg = 0.0;
+  // mm, where the pen's tip truly is from where the robot's model puts it,
+  // in the pen's own frame (z along the pen, away from the gripper): a pen
+  // held off-centre or tilted in the gripper (x, y) or longer than its
+  // model (z). The pen's body, its tip and its contact are moved by it.
+  Eigen::Vector3d pen_tip_offset_mm = Eigen::Vector3d::Zero();
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -164,6 +169,7 @@ struct Perturbations {
     a.number("sheet_move_time_s", sheet_move_time_s, 0, 3600);
     a.numbers("sheet_move_mm", sheet_move_mm, -100, 100);
     a.number("sheet_move_deg", sheet_move_deg, -30, 30);
+    a.point("pen_tip_offset_mm", pen_tip_offset_mm, -30, 30);
   }
 };
 

@@ -24,6 +24,17 @@ cv::Point2d FrontView::pixel(const Eigen::Vector2d& p) const {
   return {(p.x() + zone_width / 2) * 1000 * px_per_mm, (p.y() + zone_height / 2) * 1000 * px_per_mm};
 }
 
+bool FrontView::blanked(const Eigen::Vector2d& p) const {
+  const double half = dot_blank_mm / 1000.0;
+  if (std::abs(std::abs(p.x()) - zone_width / 2) <= half &&
+      std::abs(std::abs(p.y()) - zone_height / 2) <= half)
+    return true;
+  const double mark = mark_blank_mm / 1000.0;
+  return std::any_of(blanked_marks.begin(), blanked_marks.end(), [&](const Eigen::Vector2d& m) {
+    return std::abs(p.x() - m.x()) <= mark && std::abs(p.y() - m.y()) <= mark;
+  });
+}
+
 cv::Mat warpToFrontView(const cv::Mat& camera_image, const std::array<Eigen::Vector2d, 4>& dot_pixels,
                         const FrontView& view) {
   const cv::Size size = view.size();
@@ -46,6 +57,23 @@ cv::Mat warpToFrontView(const cv::Mat& camera_image, const std::array<Eigen::Vec
   return front;
 }
 
+Eigen::Vector2d drawingShift(const DrawingImage& expected, const DrawingImage& drawn, const FrontView& view) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (expected.ink.empty() || drawn.ink.empty() || expected.ink.size() != drawn.ink.size() ||
+      cv::countNonZero(expected.ink) == 0 || cv::countNonZero(drawn.ink) == 0)
+    return Eigen::Vector2d(nan, nan);
+  cv::Mat a, b;
+  expected.ink.convertTo(a, CV_64F, 1.0 / 255);
+  drawn.ink.convertTo(b, CV_64F, 1.0 / 255);
+  // Lines of different widths correlate best smoothed a little (a pen's
+  // line against the expected one drawn 2 mm wide).
+  const double sigma = std::max(1.0, view.px_per_mm);
+  cv::GaussianBlur(a, a, cv::Size(), sigma);
+  cv::GaussianBlur(b, b, cv::Size(), sigma);
+  const cv::Point2d shift = cv::phaseCorrelate(a, b);
+  return Eigen::Vector2d(shift.x, shift.y) / (view.px_per_mm * 1000.0);
+}
+
 DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, int threshold) {
   DrawingImage image;
   cv::threshold(front_view_grey, image.ink, threshold, 255, cv::THRESH_BINARY_INV);
@@ -55,6 +83,12 @@ DrawingImage drawnImage(const cv::Mat& front_view_grey, const FrontView& view, i
                                  cv::Point(size.width - 1, size.height - 1), cv::Point(0, size.height - 1)}) {
     cv::rectangle(image.ink, corner - cv::Point(blank, blank), corner + cv::Point(blank, blank),
                   cv::Scalar(0), cv::FILLED);
+  }
+  const double mark = view.mark_blank_mm * view.px_per_mm;
+  for (const Eigen::Vector2d& m : view.blanked_marks) {
+    const cv::Point2d c = view.pixel(m);
+    cv::rectangle(image.ink, cv::Point(cvFloor(c.x - mark), cvFloor(c.y - mark)),
+                  cv::Point(cvCeil(c.x + mark), cvCeil(c.y + mark)), cv::Scalar(0), cv::FILLED);
   }
   image.centre_line = centreLineOf(image.ink);
   image.length_line = image.centre_line;

@@ -22,10 +22,18 @@ struct FrontView {
   double zone_width = SheetConfig().dot_spacing_x;   // m, between the dot centres along sheet x
   double zone_height = SheetConfig().dot_spacing_y;  // m, along sheet y
   double dot_blank_mm = 11.0;                        // half side of the square blanked over each dot
+  // Marks drawn on the sheet on purpose before the drawing (a calibration's,
+  // run --calibrate): sheet points (m) blanked, as the dots are, by squares
+  // of half side mark_blank_mm.
+  std::vector<Eigen::Vector2d> blanked_marks;
+  double mark_blank_mm = 8.0;
 
   cv::Size size() const;
   // The front-view pixel of a sheet point (m, sheet frame).
   cv::Point2d pixel(const Eigen::Vector2d& sheet_point) const;
+  // Whether a sheet point is under one of the squares blanked over the dots
+  // or the marks.
+  bool blanked(const Eigen::Vector2d& sheet_point) const;
 };
 
 // The front view of a sheet's drawing zone (between its dot centres), at
@@ -90,6 +98,12 @@ struct DrawingComparison {
   double missing_length_mm = 0.0;
   double extra_length_mm = 0.0;
 };
+
+// How far a drawing lies from the expected one as a whole: the shift of its
+// ink that best lines it up with the expected ink (phase correlation of
+// the two pictures; sheet frame, m, drawn minus expected). NaN when either
+// has no ink.
+Eigen::Vector2d drawingShift(const DrawingImage& expected, const DrawingImage& drawn, const FrontView& view);
 
 // Compares a drawing with the expected one; tolerance 1.5 mm by default.
 // An empty drawing gives coverage 0 and infinite distances.

@@ -45,13 +45,6 @@ Measured measure(const std::vector<Eigen::Vector2d>& path) {
   return m;
 }
 
-// Whether a sheet point is in one of the squares blanked over the dots.
-bool inDotBlank(const Eigen::Vector2d& p, const FrontView& view) {
-  const double half = view.dot_blank_mm / 1000.0;
-  return std::abs(std::abs(p.x()) - view.zone_width / 2) <= half &&
-         std::abs(std::abs(p.y()) - view.zone_height / 2) <= half;
-}
-
 struct Run {
   double from = 0.0, to = 0.0;  // m along the stroke
   double missing = 0.0;         // m of it missing
@@ -71,7 +64,7 @@ std::vector<MissingStretch> missingStretches(const SheetPolylines& strokes, cons
   }
   const double tolerance_px = config.tolerance_mm * view.px_per_mm;
   auto missingAt = [&](const Eigen::Vector2d& p) {
-    if (inDotBlank(p, view)) return false;
+    if (view.blanked(p)) return false;
     if (distance.empty()) return true;
     const cv::Point2d q = view.pixel(p);
     const int x = cvRound(q.x), y = cvRound(q.y);

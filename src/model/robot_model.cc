@@ -179,6 +179,15 @@ LinkInertial RobotModel::rigidBodyInertial(const std::string& link_name) const {
   return total;
 }
 
+RobotModel RobotModel::withFixedJointOrigin(const std::string& joint_name,
+                                            const Eigen::Isometry3d& origin) const {
+  if (joint(joint_name).type != JointType::kFixed)
+    throw std::runtime_error(source_ + ": joint '" + joint_name + "' is not a fixed joint");
+  RobotModel moved = *this;
+  moved.joints_.at(joint_name).parent_to_joint = origin;
+  return moved;
+}
+
 ArmChain RobotModel::armChain(const std::string& base_link, const std::string& tip_link) const {
   // Walk up from the tip to the base, collecting joints.
   std::vector<std::string> path;

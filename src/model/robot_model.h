@@ -61,6 +61,9 @@ class RobotModel {
   bool hasJoint(const std::string& name) const;
   const LinkDescription& link(const std::string& name) const;
   const JointDescription& joint(const std::string& name) const;
+  // A copy with the origin of a fixed joint moved (a calibrated sensor
+  // mount, say); throws when there is no such fixed joint.
+  RobotModel withFixedJointOrigin(const std::string& joint_name, const Eigen::Isometry3d& origin) const;
   const std::vector<std::string>& linkNames() const { return link_order_; }
   const std::vector<std::string>& jointNames() const { return joint_order_; }
 

@@ -259,6 +259,10 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
     m["truth_px_per_mm"] = result.truth_view.px_per_mm;
     m["truth_match_expected_drawn"] = finiteOrNan(t.match);
     m["truth_chamfer_mm"] = finiteOrNan(t.chamfer_mm);
+    const Eigen::Vector2d shift =
+        drawingShift(result.truth_expected, result.truth, result.truth_view) * 1000.0;
+    m["truth_drawing_shift_mm"] = {finiteOrNan(shift.x()), finiteOrNan(shift.y())};
+    m["truth_drawing_offset_mm"] = finiteOrNan(shift.norm());
     m["truth_p95_distance_mm"] = finiteOrNan(t.p95_distance_mm);
     m["truth_coverage"] = t.coverage;
     m["truth_spurious_ink"] = t.spurious_ink;

@@ -136,9 +136,13 @@ cv::Mat sheetSearchPicture(const std::vector<SheetSearchPlace>& places) {
     const Eigen::Vector3d axis = tilt.angle() * tilt.axis() * 180.0 / M_PI;
     if (place.move.isApprox(Eigen::Isometry3d::Identity()))
       std::snprintf(label, sizeof(label), "%zu: initial pose", i);
-    else
+    else if (std::abs(axis.z()) < 0.5)
       std::snprintf(label, sizeof(label), "%zu: back %.0f mm, tilted x %+.0f y %+.0f deg", i,
                     std::abs(place.move.translation().z()) * 1000, axis.x() + 0.0, axis.y() + 0.0);
+    else
+      std::snprintf(label, sizeof(label), "%zu: back %.0f mm, turned x %+.0f y %+.0f z %+.0f deg", i,
+                    std::abs(place.move.translation().z()) * 1000, axis.x() + 0.0, axis.y() + 0.0,
+                    axis.z() + 0.0);
     const cv::Scalar colour = place.found ? cv::Scalar(0, 200, 0) : cv::Scalar(80, 80, 255);
     cv::putText(sheet, label, corner + cv::Point(4, kLabel - 6), cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1,
                 cv::LINE_AA);

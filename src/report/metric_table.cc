@@ -293,6 +293,15 @@ std::vector<MetricInfo> buildTable() {
           .bound()
           .compare("true stroke cov.", 3),
       Row("truth_ink_length_mm", "mm", "length of the true ink's centre line").truth(),
+      Row("truth_drawing_shift_mm", "mm",
+          "[x, y] the shift of the true ink that lines it up best with the expected drawing (phase "
+          "correlation, sheet frame)")
+          .truth(),
+      Row("truth_drawing_offset_mm", "mm",
+          "the length of that shift: how far the drawing lies from its place")
+          .lower()
+          .truth()
+          .bound(),
       Row("truth_missing_length_mm", "mm", "missing_length_mm of the true ink").lower().truth().bound(),
       Row("truth_extra_length_mm", "mm", "extra_length_mm of the true ink").lower().truth().bound(),
       Row("truth_breaks", "", "breaks along the expected strokes in the true ink")
@@ -377,6 +386,39 @@ std::vector<MetricInfo> buildTable() {
       Row("touch_points", "",
           "what the pen touched: dots (the sheet's three dots) or drawing (three points of the drawing's "
           "strokes, session.sheet_estimate.touch_points)"),
+      // The rig's calibration the drawing ran with (run --calibration, --calibrate).
+      Row("calibration_applied", "", "the drawing ran with a calibration of the hand camera and the pen tip"),
+      Row("calibration_hand_camera_xyz_mm", "mm",
+          "[x, y, z] the hand camera in the left hand's frame, as calibrated"),
+      Row("calibration_hand_camera_rpy_deg", "deg",
+          "[roll, pitch, yaw] its turn, as the URDF's joint has it"),
+      Row("calibration_pen_tip_offset_mm", "mm",
+          "[x, y, z] the pen's tip from the model's, in the pen's frame"),
+      Row("calibration_camera_change_mm", "mm",
+          "how far the calibration moved the camera from the model's mount"),
+      Row("calibration_camera_change_deg", "deg", "how far it turned it"),
+      Row("calibration_views", "", "pictures of the sheet the mount was found from"),
+      Row("calibration_sheet_spread_mm", "mm",
+          "the largest distance of the sheet's pose in one view from their mean, with the calibrated mount"),
+      Row("calibration_sheet_spread_deg", "deg", "the largest turn of it"),
+      Row("calibration_marks", "", "marks found in the calibration's picture"),
+      Row("calibration_marks_residual_mm", "mm",
+          "the largest distance of a mark from its place moved by their mean offset"),
+      Row("calibration_marks_turn_deg", "deg", "the turn of the marks' pattern from the planned one"),
+      Row("calibration_camera_error_mm", "mm", "the calibrated mount's distance from the true one")
+          .lower()
+          .truth(),
+      Row("calibration_camera_error_deg", "deg", "its turn from the true one").lower().truth(),
+      Row("calibration_camera_error_before_mm", "mm", "the model's mount's distance from the true one")
+          .truth(),
+      Row("calibration_camera_error_before_deg", "deg", "its turn from the true one").truth(),
+      Row("calibration_pen_tip_error_mm", "mm", "the calibrated pen tip's distance from the true one")
+          .truth(),
+      Row("calibration_pen_tip_error_across_mm", "mm", "the same across the pen (its x and y)")
+          .lower()
+          .truth(),
+      Row("calibration_pen_tip_error_before_mm", "mm", "the model's pen tip's distance from the true one")
+          .truth(),
       // Following the sheet between strokes (session.sheet_tracking).
       Row("sheet_moves_seen", "", "moves of the sheet the hand camera saw between strokes (and followed)")
           .lower()

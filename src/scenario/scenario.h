@@ -18,6 +18,7 @@
 #include "planning/stroke_plan.h"
 #include "planning/stroke_timing.h"
 #include "session/final_picture.h"
+#include "session/rig_calibration.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
 #include "session/sheet_tracking.h"
@@ -146,6 +147,7 @@ struct DrawingSetup {
   SheetEstimateChoice sheet_estimate;          // camera, touch, both or given
   CompletionConfig completion;                 // the missing stretches drawn again after the drawing
   SheetTrackingConfig sheet_tracking;          // the sheet followed between strokes
+  RigCalibrationConfig calibration;            // how calibrate (and run --calibrate) calibrate the rig
 
   // The session's own fields (the scenario's "session" section).
   template <class Archive>
@@ -157,6 +159,7 @@ struct DrawingSetup {
     a.object("sheet_estimate", sheet_estimate);
     a.object("completion", completion);
     a.object("sheet_tracking", sheet_tracking);
+    a.object("calibration", calibration);
   }
 };
 

@@ -119,11 +119,14 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
     throw std::logic_error("runDrawing: the robot, its model and its poses are needed");
   DrawingRunResult run;
   run.plan = std::move(plan);
+  const RobotModel calibrated =
+      setup.calibration ? calibratedModel(*setup.model, *setup.calibration) : *setup.model;
   std::unique_ptr<DrawingController> controller =
-      makeController(scenario.controller, setup.model->armChain("base", "right_pen_tip"));
+      makeController(scenario.controller, calibrated.armChain("base", "right_pen_tip"));
   SessionConfig config = sessionConfig(scenario, *setup.poses);
   config.reference = run.plan.reference;
-  DrawingSession session(*setup.robot, *setup.model, config, setup.truth);
+  config.front_view.blanked_marks = setup.blanked_marks;
+  DrawingSession session(*setup.robot, calibrated, config, setup.truth);
   run.session = session.run(run.plan.trajectory, *controller, setup.progress);
 
   RunContext& context = run.context;
@@ -136,6 +139,9 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
   }
   run.metrics = drawingMetrics(run.session, context);
   run.metrics["backend"] = setup.robot->description();
+  run.metrics["calibration_applied"] = setup.calibration != nullptr;
+  if (setup.calibration)
+    addCalibrationMetrics(run.metrics, *setup.calibration, modelCalibration(*setup.model), setup.truth);
   if (run.session.failure == SessionFailure::kSheetNotFound) {
     // No estimate to judge: the truth's comparison would be with nothing.
     for (const char* key : {"plane_position_error_mm", "plane_normal_error_deg", "plane_height_error_mm",
@@ -147,6 +153,56 @@ DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const Dra
   // failure is the one thing to say.
   if (run.session.failure == SessionFailure::kNone) run.violations = boundViolations(run.metrics, scenario);
   return run;
+}
+
+RigCalibrationRun calibrateForScenario(const Scenario& scenario, const DrawingRunSetup& setup,
+                                       const std::vector<Eigen::Vector2d>& places) {
+  if (!setup.robot || !setup.model || !setup.poses)
+    throw std::logic_error("calibrateForScenario: the robot, its model and its poses are needed");
+  RigCalibrationSetup calibration;
+  calibration.robot = setup.robot;
+  calibration.model = setup.model;
+  calibration.session = sessionConfig(scenario, *setup.poses);
+  calibration.controller = scenario.controller;
+  calibration.timing = strokePlanConfig(scenario).timing;
+  calibration.config = scenario.calibration;
+  calibration.mark_places = places;
+  calibration.truth = setup.truth;
+  calibration.progress = setup.progress;
+  return calibrateRig(calibration);
+}
+
+void addCalibrationMetrics(nlohmann::json& metrics, const RigCalibration& calibration,
+                           const RigCalibration& model, const SimulationTruth* truth) {
+  auto list = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  metrics["calibration_hand_camera_xyz_mm"] = list(calibration.hand_camera_xyz_mm);
+  metrics["calibration_hand_camera_rpy_deg"] = list(calibration.hand_camera_rpy_deg);
+  metrics["calibration_pen_tip_offset_mm"] = list(calibration.pen_tip_offset_mm);
+  const Eigen::Isometry3d change = model.handCamera().inverse() * calibration.handCamera();
+  metrics["calibration_camera_change_mm"] = change.translation().norm() * 1000.0;
+  metrics["calibration_camera_change_deg"] = Eigen::AngleAxisd(change.linear()).angle() * 180.0 / M_PI;
+  metrics["calibration_views"] = calibration.views;
+  metrics["calibration_sheet_spread_mm"] = calibration.sheet_spread_mm;
+  metrics["calibration_sheet_spread_deg"] = calibration.sheet_spread_deg;
+  metrics["calibration_marks"] = calibration.marks;
+  metrics["calibration_marks_residual_mm"] = calibration.marks_residual_mm;
+  metrics["calibration_marks_turn_deg"] = calibration.marks_turn_deg;
+  if (!truth) return;
+  // The twin's truth: how far the mount and the tip are from what they
+  // truly are, with the calibration and with the model alone.
+  const Eigen::Isometry3d mount = truth->trueHandCameraMount();
+  auto mountError = [&](const RigCalibration& c, const char* mm, const char* deg) {
+    const Eigen::Isometry3d error = mount.inverse() * c.handCamera();
+    metrics[mm] = error.translation().norm() * 1000.0;
+    metrics[deg] = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
+  };
+  mountError(calibration, "calibration_camera_error_mm", "calibration_camera_error_deg");
+  mountError(model, "calibration_camera_error_before_mm", "calibration_camera_error_before_deg");
+  const Eigen::Vector3d tip = truth->truePenTipOffset() * 1000.0;
+  const Eigen::Vector3d error = calibration.pen_tip_offset_mm - tip;
+  metrics["calibration_pen_tip_error_mm"] = error.norm();
+  metrics["calibration_pen_tip_error_across_mm"] = error.head<2>().norm();
+  metrics["calibration_pen_tip_error_before_mm"] = (model.pen_tip_offset_mm - tip).norm();
 }
 
 }  // namespace baxter

@@ -18,6 +18,7 @@
 #include "planning/stroke_plan.h"
 #include "report/drawing_report.h"
 #include "scenario/scenario.h"
+#include "session/calibration_run.h"
 #include "session/drawing_session.h"
 
 namespace baxter {
@@ -40,6 +41,12 @@ struct DrawingRunSetup {
   const JointPoses* poses = nullptr;
   const SimulationTruth* truth = nullptr;  // the twin's; null on the robot
   std::function<void(const SessionProgress&)> progress;
+  // The rig's calibration (run --calibration, --calibrate): the drawing
+  // runs on the model with its hand camera and pen tip. Null: the model's.
+  const RigCalibration* calibration = nullptr;
+  // Marks drawn on the sheet before the drawing (run --calibrate's, sheet
+  // frame, m): blanked in every picture the drawing is judged by.
+  std::vector<Eigen::Vector2d> blanked_marks;
 };
 
 // Everything a run gave.
@@ -65,6 +72,18 @@ std::string failureOf(const SessionResult& session, const std::vector<std::strin
 // session.failure and stop_reason say why) with the pictures taken so far;
 // a failed session is held to no bounds.
 DrawingRunResult runDrawing(const Scenario& scenario, StrokePlan plan, const DrawingRunSetup& setup);
+
+// Calibrates the rig as the scenario's session.calibration says, on the
+// robot of setup (its model as the robot has it), the marks at places
+// (calibrationMarkPlaces, ...Around).
+RigCalibrationRun calibrateForScenario(const Scenario& scenario, const DrawingRunSetup& setup,
+                                       const std::vector<Eigen::Vector2d>& places);
+
+// A calibration's figures for metrics.json (calibration_*), with the
+// twin's truth beside them when there is one: the mount's and the pen tip's
+// errors after the calibration and before it.
+void addCalibrationMetrics(nlohmann::json& metrics, const RigCalibration& calibration,
+                           const RigCalibration& model, const SimulationTruth* truth);
 
 // The exit statuses of every program, as the README's table has them.
 namespace exit_status {

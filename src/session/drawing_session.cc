@@ -301,6 +301,61 @@ SheetEstimate DrawingSession::findSheet(SessionResult& result,
                       first.seen);
 }
 
+std::vector<HandEyeView> DrawingSession::handEyeViews(
+    const ArmChain& hand_chain, const RigCalibrationConfig& calibration,
+    const std::function<void(const SessionProgress&)>& progress) {
+  moveRightArmTo(config_.initial_pose.right, progress, "initial pose");
+  moveLeftArmTo(config_.initial_pose.left);
+  std::vector<HandEyeView> views;
+  auto look = [&](const Eigen::Isometry3d& move, bool reached) {
+    HandEyeView& view = views.emplace_back();
+    view.move = move;
+    view.reached = reached;
+    if (!reached) {
+      view.outcome = "out of the left arm's reach";
+      return;
+    }
+    try {
+      view.seen = estimateSheetPose(robot_, camera_chain_, config_.sheet, config_.sheet_estimation);
+      RobotState state;
+      readChecked(state);
+      view.found = true;
+      view.rMe = hand_chain.tipPose(state.left.position);
+    } catch (const SheetNotFound& not_found) {
+      view.outcome = not_found.what();
+      view.seen = not_found.seen;
+    }
+  };
+  if (progress) progress({"calibration views", 0.0, robot_.time()});
+  look(Eigen::Isometry3d::Identity(), true);
+  if (!views.front().found) return views;
+  const JointVector from = config_.initial_pose.left;
+  const Eigen::Isometry3d rMc = camera_chain_.tipPose(from);
+  const std::vector<Eigen::Isometry3d> moves =
+      handEyeMoves(calibration, views.front().seen.cMo.translation());
+  for (size_t i = 0; i < moves.size(); ++i) {
+    if (progress)
+      progress({"calibration views", static_cast<double>(i + 1) / (moves.size() + 1), robot_.time()});
+    // A turn out of the arm's reach is tried again at half the angle.
+    Eigen::Isometry3d move = moves[i];
+    PoseTarget camera;
+    camera.pose = rMc * move;
+    PoseSolution there = solvePose(camera_chain_, camera, from);
+    if (!there.converged) {
+      const Eigen::AngleAxisd turn(move.linear());
+      const Eigen::Vector3d centre = views.front().seen.cMo.translation();
+      move = Eigen::Translation3d(centre) * Eigen::AngleAxisd(turn.angle() / 2, turn.axis()) *
+             Eigen::Translation3d(-centre);
+      camera.pose = rMc * move;
+      there = solvePose(camera_chain_, camera, from);
+    }
+    if (there.converged) moveLeftArmTo(there.q);
+    look(move, there.converged);
+  }
+  moveLeftArmTo(from);
+  return views;
+}
+
 void DrawingSession::estimateSheet(SessionResult& result,
                                    const std::function<void(const SessionProgress&)>& progress) {
   const SheetEstimateChoice& choice = config_.sheet_estimate;

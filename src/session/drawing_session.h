@@ -25,6 +25,7 @@
 #include "planning/pen_trajectory.h"
 #include "planning/stroke_timing.h"
 #include "session/final_picture.h"
+#include "session/rig_calibration.h"
 #include "session/sheet_estimate_choice.h"
 #include "session/sheet_search.h"
 #include "session/sheet_tracking.h"
@@ -287,6 +288,17 @@ class DrawingSession {
   // pictures; result.sheet_search keeps every place's.
   SheetEstimate findSheet(SessionResult& result,
                           const std::function<void(const SessionProgress&)>& progress = {});
+
+  // The looks of a hand-eye calibration (RigCalibrationConfig): both arms to
+  // the initial pose, the sheet from there, then from each of handEyeMoves
+  // about the sheet's centre as the first look saw it; each look's sheet in
+  // the camera's frame and the hand's pose (hand_chain: the left arm's chain
+  // to the frame the camera is mounted on, at the measured joints). The
+  // left arm back at the initial pose afterwards; a turn out of the arm's
+  // reach is tried at half its angle. When the first look does not find the
+  // dots, it is the only one.
+  std::vector<HandEyeView> handEyeViews(const ArmChain& hand_chain, const RigCalibrationConfig& calibration,
+                                        const std::function<void(const SessionProgress&)>& progress = {});
 
   // The first sample of the trajectory that the right arm cannot reach with
   // the pen perpendicular to the sheet, as a message; empty when all can.

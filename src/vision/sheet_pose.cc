@@ -7,29 +7,9 @@
 #include <visp3/vision/vpPose.h>
 #include <cmath>
 
+#include "vision/visp_eigen.h"
+
 namespace baxter {
-
-namespace {
-
-Eigen::Isometry3d fromVisp(const vpHomogeneousMatrix& m) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = m[r][c];
-    t.translation()[r] = m[r][3];
-  }
-  return t;
-}
-
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
-  vpHomogeneousMatrix m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m[r][c] = t.linear()(r, c);
-    m[r][3] = t.translation()[r];
-  }
-  return m;
-}
-
-}  // namespace
 
 double reprojectionResidual(const Eigen::Isometry3d& cMo, const std::array<Eigen::Vector3d, 4>& dot_centers,
                             const std::array<Eigen::Vector2d, 4>& dot_pixels,
