@@ -186,6 +186,41 @@ TEST(RosDrawing, TheCompletionDrawsWhatTheCameraFindsMissingAsInTheDirectSimulat
   EXPECT_NEAR(rebuilt["completion_length_mm"].get<double>(), ros["completion_length_mm"].get<double>(), 1e-9);
 }
 
+// Calibrating the rig over ROS: the served twin's hand camera 10 mm and 2
+// degrees off its mount and its pen 5 mm off; run --calibrate finds both by
+// the same session code and draws the circle in place, judged by the hand
+// camera against the dots (which no mount error moves). The direct
+// simulation without the calibration misses its place by centimetres.
+TEST(RosDrawing, ACalibrationFirstLandsTheDrawingInPlaceDespiteTheMountAndThePen) {
+  const fs::path folder = test::testFolder("ros_calibration");
+  const std::string scenario =
+      std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios/calibration_ros_circle.yaml";
+  RosMaster master(folder);
+  ChildProcess robot(twin({}, scenario), folder / "twin.log");
+  ChildProcess run(client(folder / "ros", {"--yes", "--calibrate"}, scenario), folder / "client.log");
+  const int status = run.wait(240.0);
+  ASSERT_EQ(status, 0) << run.output() << "\ntwin:\n" << robot.output();
+  const nlohmann::json ros = metricsOf(folder / "ros");
+  EXPECT_EQ(ros.value("calibration_applied", false), true);
+  EXPECT_FALSE(ros.contains("calibration_camera_error_mm")) << "the robot program has no truth";
+  EXPECT_EQ(ros.value("calibration_views", 0), 5);
+  EXPECT_EQ(ros.value("calibration_marks", 0), 4);
+  EXPECT_GT(ros.value("calibration_camera_change_deg", 0.0), 1.5) << "the mount's turn was found";
+  EXPECT_LT(ros.value("drawing_offset_mm", 99.0), 1.5);
+  EXPECT_GT(ros.value("coverage", 0.0), 0.97);
+  EXPECT_TRUE(fs::exists(folder / "ros" / "calibration.yaml"));
+  EXPECT_TRUE(fs::exists(folder / "ros" / "calibration_marks.png"));
+
+  ChildProcess direct(
+      {test::program("baxter-draw"), "run", scenario, "--quiet", "--out", (folder / "sim").string()},
+      folder / "sim.log");
+  EXPECT_EQ(direct.wait(120.0), 2) << "the premise: uncalibrated, the circle misses its bounds\n"
+                                   << direct.output();
+  const nlohmann::json sim = metricsOf(folder / "sim");
+  EXPECT_GT(sim.value("truth_drawing_offset_mm", 0.0), 10.0);
+  EXPECT_GT(sim.value("drawing_offset_mm", 0.0), 10.0) << "the camera sees it as the truth does";
+}
+
 TEST(RosFaults, NoMasterIsAClearErrorWithinFiveSeconds) {
   const fs::path folder = test::testFolder("ros_no_master");
   const std::string uri = "http://127.0.0.1:" + std::to_string(test::freePort());

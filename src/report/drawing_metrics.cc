@@ -230,6 +230,13 @@ nlohmann::json drawingMetrics(const SessionResult& result, const RunContext& con
   m["match_expected_drawn"] = finiteOrNan(drawn.match);
   m["chamfer_mm"] = finiteOrNan(drawn.chamfer_mm);
   m["p95_distance_mm"] = finiteOrNan(drawn.p95_distance_mm);
+  {
+    // Where the drawing lies, by the camera: against the dots, which no
+    // error of the camera's mount or of the arm's moves.
+    const Eigen::Vector2d shift = drawingShift(result.expected, result.drawn, result.view) * 1000.0;
+    m["drawing_shift_mm"] = {finiteOrNan(shift.x()), finiteOrNan(shift.y())};
+    m["drawing_offset_mm"] = finiteOrNan(shift.norm());
+  }
   m["coverage"] = drawn.coverage;
   m["spurious_ink"] = drawn.spurious_ink;
   m["planned_chamfer_mm"] = finiteOrNan(planned.chamfer_mm);

@@ -72,6 +72,15 @@ std::vector<MetricInfo> buildTable() {
           .bound()
           .drawn()
           .compare("exp/drawn", 2),
+      Row("drawing_shift_mm", "mm",
+          "[x, y] the shift of the drawn ink that lines it up best with the expected drawing (phase "
+          "correlation "
+          "in the camera's front view, against the dots)")
+          .drawn(),
+      Row("drawing_offset_mm", "mm", "the length of that shift: how far the drawing lies from its place")
+          .lower()
+          .bound()
+          .drawn(),
       Row("chamfer_mm", "mm", "symmetric mean distance between the expected and the drawn centre lines")
           .lower()
           .bound()

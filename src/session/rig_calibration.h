@@ -37,7 +37,7 @@ struct RigCalibrationConfig {
   // them, and how far the camera turns about the sheet's centre between
   // them (rad): about the camera's x and y, both diagonals and its axis.
   int views = 9;
-  double view_turn = 10.0 * M_PI / 180.0;
+  double view_turn = 15.0 * M_PI / 180.0;
   // The marks: circles of mark_diameter, at the corners of a rectangle of
   // marks_spacing centred on the drawing's centre and at its centre (calibrate),
   // or at the corners of the drawing grown by marks_margin (run --calibrate,
