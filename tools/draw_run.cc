@@ -95,6 +95,31 @@ void stampWallTime(nlohmann::json& metrics, double wall_time_s) {
   metrics["real_time_factor"] = wall_time_s > 0 ? sim / wall_time_s : 0.0;
 }
 
+// The backend's options a run and a calibration share: the scenario's twin
+// and tick, and the command line's ROS settings.
+BackendOptions backendOptionsFor(const Scenario& scenario, const RunOptions& options) {
+  BackendOptions backend_options;
+  backend_options.twin = scenario.twin;
+  backend_options.control_period = scenario.control_period;
+  backend_options.master_uri = options.master_uri;
+  backend_options.dry_run = options.dry_run;
+  backend_options.yes = options.yes;
+  backend_options.quiet = options.quiet;
+  return backend_options;
+}
+
+// What a run or a calibration is done on: the opened backend, with the
+// progress line.
+DrawingRunSetup runSetupOf(OpenedBackend& backend, ProgressLine& progress) {
+  DrawingRunSetup setup;
+  setup.robot = &backend.robot();
+  setup.model = &backend.model();
+  setup.poses = &backend.poses();
+  setup.truth = backend.truth();
+  setup.progress = std::ref(progress);
+  return setup;
+}
+
 // Where run --calibrate keeps the calibration's files until they go into
 // the run's folder: beside it, named by the process.
 std::string calibrationFolderFor(const std::string& target) {
@@ -194,13 +219,7 @@ RunOutcome runScenario(const RunOptions& options) {
   for (const std::string& note : plan.notes) std::cerr << "note: " << note << "\n";
   mark("plan_strokes");
 
-  BackendOptions backend_options;
-  backend_options.twin = scenario.twin;
-  backend_options.control_period = scenario.control_period;
-  backend_options.master_uri = options.master_uri;
-  backend_options.dry_run = options.dry_run;
-  backend_options.yes = options.yes;
-  backend_options.quiet = options.quiet;
+  BackendOptions backend_options = backendOptionsFor(scenario, options);
   backend_options.motor_torques = options.motor_torques;
   backend_options.motion_plan = "draw '" + scenario.name + "' with the right arm";
   if (options.backend == "ros") {
@@ -217,12 +236,7 @@ RunOutcome runScenario(const RunOptions& options) {
     std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
     mark(options.backend == "ros" ? "connect" : "build_twin");
     ProgressLine progress(options.quiet);
-    DrawingRunSetup setup;
-    setup.robot = &backend->robot();
-    setup.model = &backend->model();
-    setup.poses = &backend->poses();
-    setup.truth = backend->truth();
-    setup.progress = std::ref(progress);
+    DrawingRunSetup setup = runSetupOf(*backend, progress);
     if (options.calibrate) {
       // The rig first, its marks around the drawing; the files go into the
       // run's folder with the rest.
@@ -291,25 +305,14 @@ RunOutcome calibrateScenario(const RunOptions& options) {
     scenario.effective["seed"] = *options.seed;
   }
   const std::string target = checkResultTarget(options.out_dir);
-  BackendOptions backend_options;
-  backend_options.twin = scenario.twin;
-  backend_options.control_period = scenario.control_period;
-  backend_options.master_uri = options.master_uri;
-  backend_options.dry_run = options.dry_run;
-  backend_options.yes = options.yes;
-  backend_options.quiet = options.quiet;
+  BackendOptions backend_options = backendOptionsFor(scenario, options);
   backend_options.motion_plan =
       "calibrate the hand camera (left arm) and the pen (right arm, drawing " +
       std::to_string(calibrationMarkPlaces(scenario.calibration, Eigen::Vector2d::Zero()).size()) +
       " small circles) for '" + scenario.name + "'";
   std::unique_ptr<OpenedBackend> backend = openBackend(options.backend, backend_options);
   ProgressLine progress(options.quiet);
-  DrawingRunSetup setup;
-  setup.robot = &backend->robot();
-  setup.model = &backend->model();
-  setup.poses = &backend->poses();
-  setup.truth = backend->truth();
-  setup.progress = std::ref(progress);
+  DrawingRunSetup setup = runSetupOf(*backend, progress);
   const Eigen::Vector2d centre =
       Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
   const RigCalibrationRun run =

@@ -6,6 +6,7 @@
 #include "io/text_file.h"
 #include "io/yaml_text.h"
 #include "scenario/yaml_fields.h"
+#include "session/sheet_estimate_choice.h"
 
 namespace baxter {
 
@@ -14,23 +15,12 @@ namespace {
 constexpr const char* kCameraLink = "left_hand_camera";
 constexpr const char* kPenTipLink = "right_pen_tip";
 
-Eigen::Isometry3d fromXyzRpy(const Eigen::Vector3d& xyz_mm, const Eigen::Vector3d& rpy_deg) {
-  const Eigen::Vector3d r = rpy_deg * M_PI / 180.0;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  // The URDF's convention: roll about x, then pitch about y, then yaw about
-  // z, all about the fixed axes.
-  t.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  t.translation() = xyz_mm / 1000.0;
-  return t;
-}
-
 }  // namespace
 
+// The URDF's convention is the sheet estimate's: roll, pitch, yaw about the
+// fixed x, y and z axes.
 Eigen::Isometry3d RigCalibration::handCamera() const {
-  return fromXyzRpy(hand_camera_xyz_mm, hand_camera_rpy_deg);
+  return SheetEstimateChoice::pose(hand_camera_xyz_mm, hand_camera_rpy_deg);
 }
 
 void RigCalibration::setHandCamera(const Eigen::Isometry3d& eMc) {
