@@ -82,10 +82,12 @@ struct RigCalibrationRun {
 // What calibrating needs beside the robot.
 struct RigCalibrationSetup {
   RobotBackend* robot = nullptr;
-  const RobotModel* model = nullptr;  // as the robot believes it (a calibration before may be in it)
-  SessionConfig session;              // the drawing's session settings (its sheet estimate and touch)
-  ControllerConfig controller;        // the marks are drawn with it
-  StrokeTimingConfig timing;          // their timing (at config.max_speed)
+  // As the robot has it, uncalibrated: the pen tip offset found is relative
+  // to this model's tip (a model already calibrated would count it twice).
+  const RobotModel* model = nullptr;
+  SessionConfig session;        // the drawing's session settings (its sheet estimate and touch)
+  ControllerConfig controller;  // the marks are drawn with it
+  StrokeTimingConfig timing;    // their timing (at config.max_speed)
   RigCalibrationConfig config;
   std::vector<Eigen::Vector2d> mark_places;
   const SimulationTruth* truth = nullptr;
