@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
                  "final_picture; default: the scenario's, drawing_ready)");
   app.add_option("--duration", options.duration, "s of robot time to serve, then stop (0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--truth-out", options.truth_out,
+                 "folder for the twin's truth when it stops (truth.json: the true sheet pose, camera mount, "
+                 "pen tip, contacts; truth_ink.png: the ink on the paper); baxter-draw report BAG --truth "
+                 "FOLDER judges a run by it");
   app.add_flag("--quiet", options.quiet, "no status lines");
   CLI11_PARSE(app, argc, argv);
   if (*seed_option) options.seed = seed;

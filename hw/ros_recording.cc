@@ -160,6 +160,10 @@ void writeSessionRecord(rosbag::Bag& bag, double stamp, const SessionRecord& rec
   // How the sheet was had and, when it was touched, the estimate before the
   // touch and the contacts.
   outcome["sheet_method"] = result.sheet_method;
+  // The calibration's marks beside the drawing, blanked where it is judged.
+  nlohmann::json marks = nlohmann::json::array();
+  for (const Eigen::Vector2d& m : result.view.blanked_marks) marks.push_back({m.x(), m.y()});
+  outcome["blanked_marks"] = marks;
   outcome["touch_time_s"] = result.touch_time_s;
   if (result.touched) {
     std::vector<double> before;
@@ -305,6 +309,12 @@ RecordedSession readSessionRecord(const std::string& bag_path) {
         }
       }
       record.result.sheet_method = o.value("sheet_method", std::string("visual"));
+      if (o.contains("blanked_marks") && o["blanked_marks"].is_array()) {
+        for (const nlohmann::json& m : o["blanked_marks"]) {
+          if (m.is_array() && m.size() == 2 && m[0].is_number() && m[1].is_number())
+            record.result.view.blanked_marks.emplace_back(m[0].get<double>(), m[1].get<double>());
+        }
+      }
       record.result.touch_time_s = o.value("touch_time_s", 0.0);
       const auto numbers = [&](const char* key, size_t count) {
         std::vector<double> values;

@@ -35,6 +35,8 @@
 #include <thread>
 #include <utility>
 
+#include "backend/truth_snapshot.h"
+#include "io/result_folder.h"
 #include "io/text_file.h"
 #include "model/joint_poses.h"
 #include "model/model_files.h"
@@ -132,6 +134,11 @@ class Server {
     }
     if (options.seed) config.seed = *options.seed;
     config.workspace = !options.empty_scene;
+    if (!options.truth_out.empty()) {
+      if (options.empty_scene) throw std::runtime_error("--truth-out: the empty scene has no sheet to judge");
+      // Checked now, written when the twin stops.
+      truth_folder_ = std::make_unique<ResultFolder>(options.truth_out);
+    }
     if (!options.start_pose.empty()) {
       const JointPoses poses = JointPoses::load(defaultPosesPath());
       const std::vector<std::string>& names = poses.names();
@@ -289,6 +296,12 @@ class Server {
                 << late << " times more than 50 ms behind)" << std::endl;
     }
     ik_spinner_->stop();
+    if (truth_folder_) {
+      saveTruthSnapshot(truth_folder_->path(), *twin_, twin_->time());
+      truth_folder_->finish();
+      if (!options_.quiet)
+        std::cerr << "baxter-twin-ros: the twin's truth is in " << truth_folder_->target() << std::endl;
+    }
     return 0;
   }
 
@@ -804,6 +817,7 @@ class Server {
   TwinRosOptions options_;
   ThrottledReport reports_;
   std::unique_ptr<MujocoTwin> twin_;
+  std::unique_ptr<ResultFolder> truth_folder_;  // --truth-out
   std::string master_;
   std::unique_ptr<ros::NodeHandle> node_;
   ros::Publisher joint_pub_, state_pub_, endpoint_pub_[2], gravity_pub_[2];

@@ -22,6 +22,7 @@ struct TwinRosOptions {
   std::string start_pose;             // a pose of models/poses.yaml to start in (empty: the scenario's)
   double duration = 0.0;              // s of wall time to serve (0: until Ctrl-C)
   bool quiet = false;                 // no status lines
+  std::string truth_out;              // a folder for the twin's truth when it stops (empty: none)
 };
 
 // Serves the twin until Ctrl-C, SIGTERM or the duration; returns the exit

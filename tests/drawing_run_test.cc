@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <vector>
 
+#include "backend/truth_snapshot.h"
+
 #include "mujoco_twin.h"
+#include "report/drawing_metrics.h"
 #include "scenario/scenario.h"
 #include "session/drawing_run.h"
 #include "twin_motion.h"
@@ -71,6 +76,76 @@ TEST(DrawingRun, TheScenariosSpeedRatioIsWhatThePositionControlledRobotReceives)
   EXPECT_EQ(robot.ratio_of_commands.back(), 1.0);
   EXPECT_EQ(run.metrics.value("backend", std::string()), twin.description());
   EXPECT_TRUE(run.metrics.contains("plane_position_error_mm"));  // the truth was used
+}
+
+// The twin's truth kept in a folder (what baxter-twin-ros --truth-out
+// writes when it stops) judges the drawing afterwards exactly as the twin
+// judged it while it ran; a broken folder is refused naming the file and
+// the field.
+TEST(DrawingRun, TheTwinsTruthKeptInAFolderJudgesTheDrawingAsTheTwinDid) {
+  namespace fs = std::filesystem;
+  Scenario scenario =
+      loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/thesis/circle_mark_position.yaml");
+  scenario.twin.perturbations.pen_tip_offset_mm = {2.0, -1.5, 0.0};  // a drawing off its place
+  MujocoTwin twin(scenario.twin);
+  const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), twinSetup(twin, twin));
+  ASSERT_TRUE(run.session.completed) << run.session.stop_reason;
+  const fs::path folder = fs::path(::testing::TempDir()) / "baxter_truth_snapshot";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  saveTruthSnapshot(folder.string(), twin, twin.time());
+  const TruthSnapshot truth = TruthSnapshot::load(folder.string());
+  EXPECT_EQ(truth.time(), twin.time());
+  EXPECT_TRUE(truth.trueSheetPose().isApprox(twin.trueSheetPose(), 1e-12));
+  EXPECT_TRUE(truth.trueHandCameraMount().isApprox(twin.trueHandCameraMount(), 1e-12));
+  EXPECT_TRUE(truth.truePenTipOffset().isApprox(twin.truePenTipOffset(), 1e-12));
+  EXPECT_EQ(truth.contactTimeline().size(), twin.contactTimeline().size());
+  EXPECT_EQ(cv::countNonZero(truth.inkImage() != twin.inkImage()), 0);
+  const Eigen::Vector2d p(0.031, -0.017);
+  EXPECT_NEAR(truth.inkPixel(p).x, twin.inkPixel(p).x, 1e-9);
+  EXPECT_NEAR(truth.inkPixel(p).y, twin.inkPixel(p).y, 1e-9);
+
+  // The session judged again with the folder's truth, as `report --truth` does.
+  SessionResult again = run.session;
+  DrawingSession::evaluate(again, run.plan.trajectory, sessionConfig(scenario, twin.scene().poses()), &truth);
+  RunContext context = run.context;
+  context.true_rMo = truth.trueSheetPose();
+  const nlohmann::json judged = drawingMetrics(again, context);
+  ASSERT_GT(run.metrics.value("truth_drawing_offset_mm", 0.0), 1.0) << "the premise: off its place";
+  for (const char* key :
+       {"truth_chamfer_mm", "truth_coverage", "truth_spurious_ink", "truth_drawing_offset_mm",
+        "truth_ink_length_mm", "plane_position_error_mm", "plane_normal_error_deg"}) {
+    ASSERT_TRUE(judged.contains(key)) << key;
+    EXPECT_NEAR(judged[key].get<double>(), run.metrics[key].get<double>(), 1e-9) << key;
+  }
+
+  // Broken folders.
+  auto refused = [&](const std::string& what) {
+    try {
+      TruthSnapshot::load(folder.string());
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted, expected: " << what;
+  };
+  const fs::path file = folder / "truth.json";
+  std::string text;
+  {
+    std::ifstream in(file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto write = [&](const std::string& t) { std::ofstream(file) << t; };
+  std::string no_pose = text;
+  no_pose.replace(no_pose.find("\"sheet_pose\""), 12, "\"sheet_posex\"");
+  write(no_pose);
+  refused("truth.json: sheet_pose: missing");
+  write(text.substr(0, text.size() / 2));
+  refused("truth.json: not JSON");
+  write(text);
+  fs::remove(folder / "truth_ink.png");
+  refused("truth_ink.png");
+  fs::remove_all(folder);
 }
 
 // The final picture: close over the sheet in 1280x800 at under 0.7 mm per

@@ -188,18 +188,34 @@ TEST(RosDrawing, TheCompletionDrawsWhatTheCameraFindsMissingAsInTheDirectSimulat
 
 // Calibrating the rig over ROS: the served twin's hand camera 10 mm and 2
 // degrees off its mount and its pen 5 mm off; run --calibrate finds both by
-// the same session code and draws the circle in place, judged by the hand
-// camera against the dots (which no mount error moves). The direct
-// simulation without the calibration misses its place by centimetres.
+// the same session code and draws the circle in place: within 1 mm by the
+// twin's truth, which the served twin keeps when it stops (--truth-out) and
+// the bag's report reads (report --truth), and by the hand camera against
+// the dots (which no mount error moves). The direct simulation without the
+// calibration misses its place by centimetres.
 TEST(RosDrawing, ACalibrationFirstLandsTheDrawingInPlaceDespiteTheMountAndThePen) {
   const fs::path folder = test::testFolder("ros_calibration");
   const std::string scenario =
       std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios/calibration_ros_circle.yaml";
   RosMaster master(folder);
-  ChildProcess robot(twin({}, scenario), folder / "twin.log");
+  ChildProcess robot(twin({"--truth-out", (folder / "truth").string()}, scenario), folder / "twin.log");
   ChildProcess run(client(folder / "ros", {"--yes", "--calibrate"}, scenario), folder / "client.log");
   const int status = run.wait(240.0);
   ASSERT_EQ(status, 0) << run.output() << "\ntwin:\n" << robot.output();
+  // The served twin stops and leaves its truth; the bag's report is judged by it.
+  robot.signal(SIGTERM);
+  ASSERT_EQ(robot.wait(30.0), 0) << robot.output();
+  ASSERT_TRUE(fs::exists(folder / "truth" / "truth.json")) << robot.output();
+  ChildProcess report({test::program("baxter-draw"), "report", (folder / "ros" / "run.bag").string(),
+                       "--truth", (folder / "truth").string(), "--out", (folder / "judged").string()},
+                      folder / "judged.log");
+  ASSERT_EQ(report.wait(60.0), 0) << report.output();
+  const nlohmann::json judged = metricsOf(folder / "judged");
+  EXPECT_LT(judged.value("truth_drawing_offset_mm", 99.0), 1.0) << "within 1 mm of its place, truly";
+  EXPECT_GT(judged.value("truth_coverage", 0.0), 0.97);
+  EXPECT_LT(judged.value("truth_spurious_ink", 1.0), 0.02) << "the calibration's marks blanked";
+  EXPECT_LT(judged.value("plane_position_error_mm", 99.0), 3.0);
+  EXPECT_FALSE(judged.value("truth_from", std::string()).empty());
   const nlohmann::json ros = metricsOf(folder / "ros");
   EXPECT_EQ(ros.value("calibration_applied", false), true);
   EXPECT_FALSE(ros.contains("calibration_camera_error_mm")) << "the robot program has no truth";

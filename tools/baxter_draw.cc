@@ -210,6 +210,11 @@ int main(int argc, char** argv) {
       "recorded (OUT/run.bag of `run --backend ros`).");
   report->add_option("BAG", command.report_bag, "the run's bag")->required()->check(CLI::ExistingFile);
   report->add_option("--out", command.report_out, "output folder")->required();
+  report
+      ->add_option("--truth", command.report_truth,
+                   "the folder of the served twin's truth (baxter-twin-ros --truth-out): the drawing is\n"
+                   "judged by its true ink and sheet as a direct simulation is (truth_* metrics)")
+      ->check(CLI::ExistingDirectory);
 
   command.compare_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   CLI::App* compare = app.add_subcommand(

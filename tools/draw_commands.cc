@@ -149,7 +149,7 @@ int runCommand(const DrawCommand& c) {
     return 0;
   }
   if (c.name == "report") {
-    const RunOutcome outcome = reportFromBag(c.report_bag, c.report_out);
+    const RunOutcome outcome = reportFromBag(c.report_bag, c.report_out, c.report_truth);
     std::cout << outcomeLine(outcome)
               << (outcome.metrics.value("completed", false) ? "" : " (the drawing stopped early)") << "\n";
     for (const std::string& v : outcome.violations) std::cerr << "baxter-draw: bound missed: " << v << "\n";

@@ -48,6 +48,7 @@ struct DrawCommand {
   RunOptions calibrate;  // calibrate: the scenario, folder, seed and backend as run takes them
   // report
   std::string report_bag, report_out;
+  std::string report_truth;  // report --truth: the served twin's truth folder
   // compare
   std::vector<std::string> compare_scenarios;
   int compare_runs = 3;

@@ -9,9 +9,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "backend/truth_snapshot.h"
 #include "backends.h"
 #include "compare_output.h"
 #include "compare_pool.h"
@@ -335,9 +337,12 @@ RunOutcome calibrateScenario(const RunOptions& options) {
   return outcome;
 }
 
-RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir) {
+RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir,
+                         const std::string& truth_dir) {
   const auto wall_start = Clock::now();
   const std::string target = checkResultTarget(out_dir);
+  std::optional<TruthSnapshot> truth;
+  if (!truth_dir.empty()) truth = TruthSnapshot::load(truth_dir);
   RecordedRun record = readRecordedRun(bag_path);
   // The scenario as it was run, from the bag.
   Scenario scenario;
@@ -348,15 +353,26 @@ RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir
   }
   scenario.file = bag_path;
   const JointPoses poses = JointPoses::load(defaultPosesPath());
-  DrawingSession::evaluate(record.result, record.trajectory, sessionConfig(scenario, poses));
+  SessionConfig config = sessionConfig(scenario, poses);
+  // The marks of a calibration drawn beside the drawing, as the run blanked them.
+  config.front_view.blanked_marks = record.result.view.blanked_marks;
+  DrawingSession::evaluate(record.result, record.trajectory, config, truth ? &*truth : nullptr);
   RunContext context;
   context.scenario = &scenario;
   context.effective_scenario = record.scenario_yaml;
   context.versions = libraryVersions();
+  if (truth) {
+    context.have_truth = true;
+    context.true_rMo = truth->trueSheetPose();
+  }
   RunOutcome outcome;
   outcome.metrics = drawingMetrics(record.result, context);
   outcome.metrics["real_time_factor"] = 1.0;  // a recording of a real-time run
   outcome.metrics["report_from"] = bag_path;
+  if (truth) {
+    outcome.metrics["truth_from"] = fs::absolute(truth_dir).lexically_normal().string();
+    outcome.metrics["truth_time_s"] = truth->time();
+  }
   nlohmann::json counts;
   for (const auto& [topic, count] : record.topic_counts) counts[topic] = count;
   outcome.metrics["recorded_messages"] = counts;

@@ -52,7 +52,8 @@ RunOutcome calibrateScenario(const RunOptions& options);
 
 // The report command: the pictures, plots, metrics and report of a drawing
 // recorded on the robot (run.bag of a ROS run), into out_dir.
-RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir);
+RunOutcome reportFromBag(const std::string& bag_path, const std::string& out_dir,
+                         const std::string& truth_dir = "");
 
 // Seconds on the steady clock since start.
 inline double secondsSince(std::chrono::steady_clock::time_point start) {

@@ -594,6 +594,10 @@ std::vector<MetricInfo> buildTable() {
       Row("report_from", "", "the recording the report was rebuilt from"),
       Row("recorded_messages", "", "messages in the recording, per topic"),
       Row("report_wall_time_s", "s", "wall-clock time of rebuilding the report"),
+      Row("truth_from", "", "the served twin's truth the report judged the drawing by (report --truth)")
+          .truth(),
+      Row("truth_time_s", "s", "the served twin's robot time when it kept its truth (report --truth)")
+          .truth(),
       // The control loop over ROS.
       Row("ros_ticks", "", "control ticks of the session over ROS"),
       Row("ros_missed_ticks", "", "ticks that started a whole period late").lower(),
