@@ -62,7 +62,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # OpenCV and ViSP by the modules the code includes, each library of the
-# project linking those it uses (calib3d: hw/ only).
+# project linking those it uses.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc calib3d)
 # SVG++ (header-only, Debian's libsvgpp-dev, with its rapidxml_ns parser) on
 # Boost's headers: the SVG reader of the stroke planner.

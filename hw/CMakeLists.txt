@@ -100,8 +100,7 @@ target_link_libraries(baxter_core_msgs INTERFACE ${roscpp_LIBRARIES} ${rosbag_LI
 add_library(baxter_hw ros_backend.cc ros_runtime.cc ros_recording.cc ros_conversions.cc ros_bench.cc)
 add_dependencies(baxter_hw baxter_core_msgs_generate)
 target_include_directories(baxter_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# calib3d: the lens distortion taken out of the cameras' pictures.
-target_link_libraries(baxter_hw PUBLIC baxter_core PRIVATE baxter_core_msgs opencv_calib3d)
+target_link_libraries(baxter_hw PUBLIC baxter_core PRIVATE baxter_core_msgs)
 
 # The twin behind Baxter's ROS interface.
 if(BAXTER_WITH_MUJOCO)

@@ -14,6 +14,7 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/UInt16.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -29,6 +30,7 @@
 #include "model/model_files.h"
 #include "ros_conversions.h"
 #include "ros_runtime.h"
+#include "vision/lens_distortion.h"
 
 namespace baxter {
 
@@ -86,6 +88,7 @@ struct RosBaxter::Impl {
 
   std::optional<RobotModel> model;
   std::string model_source;
+  LensRemap undistortion{LensRemap::Direction::kOutOfLens};
   std::optional<ArmChain> pen_chain;
   ArmLimits limits[2];
 
@@ -530,11 +533,18 @@ bool RosBaxter::grabLeftHandImage(CameraFrame& frame) {
     bool distorted = false;
     for (double d : info.D) distorted |= d != 0.0;
     if (distorted) {
-      // The core's camera model is a pinhole: undistort here.
-      const cv::Matx33d k(frame.intrinsics.fx, 0, frame.intrinsics.cx, 0, frame.intrinsics.fy,
-                          frame.intrinsics.cy, 0, 0, 1);
+      // The core's camera model is a pinhole: undistort here (plumb_bob's
+      // five coefficients through maps kept from picture to picture).
       cv::Mat straight;
-      cv::undistort(bgr, straight, k, info.D);
+      if (info.D.size() == 5 && frame.intrinsics.width == bgr.cols && frame.intrinsics.height == bgr.rows) {
+        LensCoefficients d;
+        std::copy(info.D.begin(), info.D.end(), d.begin());
+        r.undistortion.apply(bgr, straight, frame.intrinsics, d);
+      } else {
+        const cv::Matx33d k(frame.intrinsics.fx, 0, frame.intrinsics.cx, 0, frame.intrinsics.fy,
+                            frame.intrinsics.cy, 0, 0, 1);
+        cv::undistort(bgr, straight, k, info.D);
+      }
       bgr = straight;
     }
   }

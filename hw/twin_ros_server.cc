@@ -808,6 +808,8 @@ class Server {
     image.header.seq = ++camera.seq;
     sensor_msgs::CameraInfo info;
     cameraInfoFromIntrinsics(frame.intrinsics, info);
+    const LensCoefficients lens = twin_->reportedLensDistortion(id);
+    info.D.assign(lens.begin(), lens.end());
     info.header = image.header;
     camera.image.publish(image);
     camera.info.publish(info);

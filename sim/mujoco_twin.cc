@@ -415,8 +415,15 @@ void MujocoTwin::prepareCameraPicture(TwinCamera camera) {
   scene_->prepareCamera(cameraName(camera), true_camera_[static_cast<int>(camera)]);
 }
 
-cv::Mat MujocoTwin::drawCameraPicture() {
+cv::Mat MujocoTwin::drawCameraPicture(TwinCamera camera) {
   cv::Mat image = scene_->drawPreparedCamera();
+  if (camera == TwinCamera::kLeftHand) {
+    // The lens, before the sensor's blur and noise.
+    cv::Mat seen;
+    through_lens_.apply(image, seen, true_camera_[static_cast<int>(camera)],
+                        config_.perturbations.lens_distortion);
+    image = seen;
+  }
   const CameraEffects& e = config_.camera_effects;
   if (e.exposure != 1.0) image.convertTo(image, -1, e.exposure, 0);
   if (e.blur_sigma > 0) cv::GaussianBlur(image, image, cv::Size(0, 0), e.blur_sigma);
@@ -436,7 +443,18 @@ cv::Mat MujocoTwin::drawCameraPicture() {
 
 bool MujocoTwin::grabLeftHandImage(CameraFrame& frame) {
   frame = cameraImage(TwinCamera::kLeftHand);
+  // The core's camera is a pinhole: what the camera reports of its lens is
+  // taken out here, as the ROS backend does.
+  cv::Mat straight;
+  out_of_lens_.apply(frame.image, straight, frame.intrinsics, reportedLensDistortion(TwinCamera::kLeftHand));
+  frame.image = straight;
   return true;
+}
+
+LensCoefficients MujocoTwin::reportedLensDistortion(TwinCamera camera) const {
+  const Perturbations& p = config_.perturbations;
+  if (camera != TwinCamera::kLeftHand || !p.lens_distortion_reported) return {};
+  return p.lens_distortion;
 }
 
 CameraFrame MujocoTwin::cameraImage(TwinCamera camera) {
@@ -444,7 +462,7 @@ CameraFrame MujocoTwin::cameraImage(TwinCamera camera) {
   camera_job_ = {};
   prepareCameraPicture(camera);
   CameraFrame frame;
-  frame.image = drawCameraPicture();
+  frame.image = drawCameraPicture(camera);
   frame.intrinsics = reported_camera_[static_cast<int>(camera)];
   frame.time = scene_->data()->time;
   return frame;
@@ -476,7 +494,7 @@ bool MujocoTwin::startCameraImage(TwinCamera camera) {
   camera_job_time_ = scene_->data()->time;
   camera_job_intrinsics_ = reported_camera_[static_cast<int>(camera)];
   camera_job_camera_ = camera;
-  camera_job_ = std::async(std::launch::async, [this] { return drawCameraPicture(); });
+  camera_job_ = std::async(std::launch::async, [this, camera] { return drawCameraPicture(camera); });
   return true;
 }
 

@@ -20,6 +20,7 @@
 #include "backend/twin_config.h"
 #include "pen_friction.h"
 #include "twin_scene.h"
+#include "vision/lens_distortion.h"
 
 namespace baxter {
 
@@ -87,8 +88,13 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   // The picture started last, once drawn (false before, and after it was
   // taken); camera, when given, says whose it is.
   bool takeCameraImage(CameraFrame& frame, TwinCamera* camera = nullptr);
-  // A camera's picture of this instant, drawn now.
+  // A camera's picture of this instant, drawn now. Both are the camera's
+  // own, through its lens (perturbations.lens_distortion); the backend's
+  // grabLeftHandImage takes out what the camera reports of its lens.
   CameraFrame cameraImage(TwinCamera camera);
+  // What a camera reports of its lens (camera_info's D): the left hand
+  // camera's lens_distortion when lens_distortion_reported, else none.
+  LensCoefficients reportedLensDistortion(TwinCamera camera) const;
   // One of Baxter's modes (1280x800 and its centred windows) for a camera;
   // throws naming the size otherwise.
   void setCameraResolution(TwinCamera camera, int width, int height);
@@ -119,7 +125,7 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   void updateInk();
   void inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double width);
   void prepareCameraPicture(TwinCamera camera);
-  cv::Mat drawCameraPicture();
+  cv::Mat drawCameraPicture(TwinCamera camera);
 
   TwinConfig config_;
   bool sheet_moved_ = false;  // the scenario's sheet move (Perturbations::sheet_move_time_s) is done
@@ -130,6 +136,8 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   ArmChain true_pen_chain_;   // the URDF's, for ground truth
   std::mt19937_64 sensor_rng_;
   std::mt19937_64 camera_rng_;
+  LensRemap through_lens_{LensRemap::Direction::kThroughLens};  // drawCameraPicture's
+  LensRemap out_of_lens_{LensRemap::Direction::kOutOfLens};     // grabLeftHandImage's
   int steps_per_tick_ = 2;
   Eigen::Isometry3d sheet_pose_;
   Eigen::Isometry3d robot_to_sheet_;  // oMr

@@ -11,7 +11,8 @@ add_library(baxter_core ${core_sources})
 target_include_directories(baxter_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${urdfdom_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 target_compile_definitions(baxter_core PRIVATE BAXTER_MODELS_DIR="${BAXTER_MODELS_DIR}")
 # OpenCV's and ViSP's modules by name: the images (imgproc, imgcodecs),
-# the thinning of drawings (ximgproc), the dots' blobs and the sheet's pose.
+# the thinning of drawings (ximgproc), a lens's distortion (calib3d), the
+# dots' blobs and the sheet's pose.
 target_link_libraries(baxter_core PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} opencv_core opencv_imgproc
-                                         opencv_imgcodecs opencv_ximgproc visp_core visp_blob visp_vision
+                                         opencv_imgcodecs opencv_ximgproc opencv_calib3d visp_core visp_blob visp_vision
                                          nlohmann_json::nlohmann_json SQLite::SQLite3)

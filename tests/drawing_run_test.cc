@@ -148,6 +148,31 @@ TEST(DrawingRun, TheTwinsTruthKeptInAFolderJudgesTheDrawingAsTheTwinDid) {
   fs::remove_all(folder);
 }
 
+// A wide-angle lens on the hand camera: reported (camera_info's D), the
+// backend takes it out of every picture and the drawing lands as without
+// a lens; not reported, the camera's estimate of the sheet is centimetres
+// off and the camera's own judgement of the drawing with it.
+TEST(DrawingRun, AReportedLensIsTakenOutOfThePicturesAndAnUnreportedOneMisleadsTheCamera) {
+  auto draw = [](bool reported) {
+    Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/default.yaml");
+    scenario.twin.perturbations.lens_distortion = {-0.3, 0.1, 0.0, 0.0, -0.015};
+    scenario.twin.perturbations.lens_distortion_reported = reported;
+    MujocoTwin twin(scenario.twin);
+    EXPECT_EQ(hasDistortion(twin.reportedLensDistortion(TwinCamera::kLeftHand)), reported);
+    const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), twinSetup(twin, twin));
+    EXPECT_TRUE(run.session.completed) << run.session.stop_reason;
+    return run.metrics;
+  };
+  const nlohmann::json reported = draw(true);
+  EXPECT_LT(reported.value("before_touch_plane_position_error_mm", 99.0), 1.5);
+  EXPECT_LT(reported.value("truth_drawing_offset_mm", 99.0), 0.8);
+  EXPECT_GT(reported.value("truth_coverage", 0.0), 0.98);
+  EXPECT_GT(reported.value("coverage", 0.0), 0.96) << "the camera judges as the truth does";
+  const nlohmann::json unreported = draw(false);
+  EXPECT_GT(unreported.value("before_touch_plane_position_error_mm", 0.0), 10.0);
+  EXPECT_LT(unreported.value("coverage", 1.0), 0.5) << "the camera's judgement misled too";
+}
+
 // The final picture: close over the sheet in 1280x800 at under 0.7 mm per
 // pixel; from the initial pose in the estimate's 640x400 window when the
 // scenario asks for it or the camera refuses the mode, saying why. The left

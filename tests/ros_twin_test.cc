@@ -74,7 +74,9 @@ class TwinOverRos : public ::testing::Test {
   static void SetUpTestSuite() {
     folder_ = new std::filesystem::path(test::testFolder("ros_twin"));
     master_ = new RosMaster(*folder_);
-    twin_ = new ChildProcess({test::program("baxter-twin-ros"), "--quiet"}, *folder_ / "twin.log");
+    twin_ = new ChildProcess({test::program("baxter-twin-ros"), "--quiet", "--scenario",
+                              std::string(BAXTER_SOURCE_DIR) + "/tests/fixtures/scenarios/served_lens.yaml"},
+                             *folder_ / "twin.log");
     startRos("ros_twin_test", master_->uri(), 5.0);
     spinner_ = new ros::AsyncSpinner(2);
     spinner_->start();
@@ -411,7 +413,8 @@ TEST_F(TwinOverRos, AMalformedCommandIsReportedOncePerSecondAndDoesNotMoveTheArm
 // them: the left hand camera opens in another of Baxter's modes, and its
 // pictures and camera_info follow (a centred window of the 1280x800 sensor:
 // the K matrix stays, the principal point of P moves); a mode Baxter does
-// not have is refused with EINVAL; closed, the camera is silent.
+// not have is refused with EINVAL; closed, the camera is silent. Its
+// camera_info's D is the served lens.
 TEST_F(TwinOverRos, TheHandCameraOpensInBaxtersModesAndCloses) {
   Counter<sensor_msgs::Image> images;
   Counter<sensor_msgs::CameraInfo> infos;
@@ -453,6 +456,10 @@ TEST_F(TwinOverRos, TheHandCameraOpensInBaxtersModesAndCloses) {
     full = infos.last;
   }
   EXPECT_EQ(full.roi.x_offset, 0u);
+  // The lens as the served scenario states it (Baxter's factory calibration).
+  const std::vector<double> lens{0.02909, -0.08375, -0.00109, 0.00255, 0.03253};
+  EXPECT_EQ(full.distortion_model, "plumb_bob");
+  EXPECT_EQ(full.D, lens);
   ASSERT_EQ(open(640, 400), 0);
   ASSERT_TRUE(waitForSize(640, 400));
   {

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "mujoco_twin.h"
+#include "test_support.h"
+#include "vision/lens_distortion.h"
 #include "vision/sheet_estimation.h"
 #include "vision/sheet_pose.h"
 
@@ -233,6 +236,64 @@ TEST(VisionPose, TouchingThreeDotsBringsTheHeightErrorBelow2mm) {
   std::cout << "reference estimate: " << (reference.rMo.translation() - truth.translation()).norm() * 1000
             << " mm from the truth\n";
   EXPECT_LT((reference.rMo.translation() - truth.translation()).norm(), 0.002);
+}
+
+// A lens (plumb_bob, as camera_info states it): the picture drawn through it
+// puts each point where OpenCV's lens model does, and taking the lens out
+// again puts it back, to a fraction of a pixel, across the window.
+TEST(LensDistortion, ThroughTheLensAndOutAgainEachPointIsWhereTheLensModelPutsIt) {
+  const CameraIntrinsics k;  // the hand camera's 640x400 window
+  const LensCoefficients wide{-0.3, 0.1, 0.002, -0.001, -0.015};
+  cv::Mat pinhole(k.height, k.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  std::vector<cv::Point2d> places;
+  for (int row = 0; row < 5; ++row)
+    for (int col = 0; col < 7; ++col) places.emplace_back(40 + col * 93.0, 30 + row * 85.0);
+  for (const cv::Point2d& p : places)
+    cv::circle(pinhole, cv::Point(cvRound(p.x * 16), cvRound(p.y * 16)), 6 * 16, cv::Scalar(0, 0, 0),
+               cv::FILLED, cv::LINE_AA, 4);
+  // The lens model against OpenCV's own projection of the same rays.
+  const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const std::vector<double> d(wide.begin(), wide.end());
+  std::vector<cv::Point3d> rays;
+  for (const cv::Point2d& p : places) rays.emplace_back((p.x - k.cx) / k.fx, (p.y - k.cy) / k.fy, 1.0);
+  std::vector<cv::Point2d> projected;
+  cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera, d, projected);
+  double largest_shift = 0.0;
+  for (size_t i = 0; i < places.size(); ++i) {
+    const cv::Point2d seen = distortedPixel(places[i], k, wide);
+    EXPECT_NEAR(seen.x, projected[i].x, 1e-9);
+    EXPECT_NEAR(seen.y, projected[i].y, 1e-9);
+    largest_shift = std::max(largest_shift, cv::norm(seen - places[i]));
+  }
+  ASSERT_GT(largest_shift, 20.0) << "the premise: a lens that moves the corners";
+
+  auto nearest = [](const std::vector<Eigen::Vector2d>& blobs, const cv::Point2d& p) {
+    double best = 1e9;
+    for (const Eigen::Vector2d& b : blobs) best = std::min(best, std::hypot(b.x() - p.x, b.y() - p.y));
+    return best;
+  };
+  LensRemap through(LensRemap::Direction::kThroughLens), out(LensRemap::Direction::kOutOfLens);
+  cv::Mat seen, straight;
+  through.apply(pinhole, seen, k, wide);
+  const std::vector<Eigen::Vector2d> seen_blobs = test::darkBlobs(seen, 40, 400);
+  out.apply(seen, straight, k, wide);
+  const std::vector<Eigen::Vector2d> straight_blobs = test::darkBlobs(straight, 40, 400);
+  int inside = 0;
+  for (const cv::Point2d& p : places) {
+    const cv::Point2d lens = distortedPixel(p, k, wide);
+    if (lens.x < 8 || lens.y < 8 || lens.x > k.width - 8 || lens.y > k.height - 8)
+      continue;  // off the picture
+    ++inside;
+    // (A dot the lens squeezes has its centroid a little off its centre's
+    // image: up to 0.3 px in the corners of this lens.)
+    EXPECT_LT(nearest(seen_blobs, lens), 0.4) << "through the lens: " << p;
+    EXPECT_LT(nearest(straight_blobs, p), 0.2) << "out of the lens again: " << p;
+  }
+  EXPECT_GE(inside, 30);
+  // Without a lens, the picture is passed on as it is.
+  cv::Mat same;
+  through.apply(pinhole, same, k, LensCoefficients{});
+  EXPECT_EQ(same.data, pinhole.data);
 }
 
 }  // namespace

@@ -151,6 +151,15 @@ struct Perturbations {
   // held off-centre or tilted in the gripper (x, y) or longer than its
   // model (z). The pen's body, its tip and its contact are moved by it.
   Eigen::Vector3d pen_tip_offset_mm = Eigen::Vector3d::Zero();
+  // The left hand camera's lens (plumb_bob k1, k2, p1, p2, k3 on the
+  // normalised image coordinates, as Baxter's camera_info states it; its
+  // factory calibration: 0.02909, -0.08375, -0.00109, 0.00255, 0.03253):
+  // every picture is drawn through it. Reported (the camera's calibration
+  // knows it, camera_info's D), the backend takes it out of the pictures as
+  // the ROS backend does; not reported, the core sees the distorted picture
+  // as a pinhole's.
+  std::array<double, 5> lens_distortion{0.0, 0.0, 0.0, 0.0, 0.0};
+  bool lens_distortion_reported = true;
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -170,6 +179,8 @@ struct Perturbations {
     a.numbers("sheet_move_mm", sheet_move_mm, -100, 100);
     a.number("sheet_move_deg", sheet_move_deg, -30, 30);
     a.point("pen_tip_offset_mm", pen_tip_offset_mm, -30, 30);
+    a.numbers("lens_distortion", lens_distortion, -1, 1);
+    a.boolean("lens_distortion_reported", lens_distortion_reported);
   }
 };
 
