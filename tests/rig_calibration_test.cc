@@ -265,5 +265,34 @@ TEST(RigCalibration, AMountAndAPenTipOffTheirModelAreCalibratedAndTheDrawingLand
   EXPECT_EQ(reference.metrics["calibration_applied"], false);
 }
 
+// A camera 30 mm off along its axis: the initial pose does not show the
+// four dots (a part of the hand covers the far half), so the views are
+// turned about a place of the sheet search that shows them. What it cannot
+// do yet is said plainly: the marks' picture sees only the near half, and
+// the calibration fails naming the marks, not the views.
+TEST(RigCalibration, ViewsTurnAboutAPlaceOfTheSheetSearchWhenTheInitialPoseDoesNotShowTheDots) {
+  Scenario scenario = defaultScenario();
+  scenario.twin.perturbations.camera_offset_mm = {0.0, 0.0, -30.0};
+  MujocoTwin twin(scenario.twin);
+  const DrawingRunSetup setup = test::twinSetup(twin, twin);
+  const Eigen::Vector2d centre =
+      Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
+  const RigCalibrationRun run =
+      calibrateForScenario(scenario, setup, calibrationMarkPlaces(scenario.calibration, centre));
+  ASSERT_GE(run.views.size(), 2u);
+  EXPECT_FALSE(run.views.front().found) << "the premise: the initial pose does not show the dots";
+  EXPECT_TRUE(run.views[1].found);
+  EXPECT_EQ(run.views[1].outcome, "the four dots seen from a place of the sheet search");
+  EXPECT_GE(std::count_if(run.views.begin(), run.views.end(), [](const HandEyeView& v) { return v.found; }),
+            4);
+  nlohmann::json figures;
+  addCalibrationMetrics(figures, run.calibration, run.before, &twin);
+  EXPECT_LT(figures["calibration_camera_error_mm"].get<double>(),
+            figures["calibration_camera_error_before_mm"].get<double>() - 10.0)
+      << figures.dump(1);
+  EXPECT_FALSE(run.calibrated);
+  EXPECT_NE(run.failure.find("marks"), std::string::npos) << run.failure;
+}
+
 }  // namespace
 }  // namespace baxter

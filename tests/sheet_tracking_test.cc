@@ -78,5 +78,28 @@ TEST(SheetTracking, ASheetMovedBetweenStrokesIsFollowedAndTheDrawingGoesOnInItsF
   EXPECT_EQ(number(lost, "sheet_moves_seen"), 0.0);
 }
 
+// The sheet moved after the camera estimated it and before the first
+// stroke (while the pen touches it): the first look before the drawing is
+// compared with the estimate's own view from the same pose, so the whole
+// drawing follows the move; compared with nothing, it would all land off.
+TEST(SheetTracking, ASheetMovedWhileItIsTouchedIsFollowedFromTheFirstStroke) {
+  Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/default.yaml");
+  scenario.sheet_tracking.between_strokes = true;
+  Perturbations& p = scenario.twin.perturbations;
+  p.sheet_move_mm = {30.0, -20.0};
+  p.sheet_move_deg = 8.0;
+  p.sheet_move_time_s = 25.0;  // after the camera's estimate, before the first stroke
+  const DrawingRunResult followed = draw(scenario);
+  ASSERT_TRUE(followed.session.completed) << followed.session.stop_reason;
+  ASSERT_GT(number(followed, "touch_time_s"), 0.0);
+  ASSERT_EQ(number(followed, "sheet_moves_seen"), 1.0);
+  EXPECT_NEAR(followed.metrics["sheet_move_seen_mm"][0].get<double>(), 30.0, 1.0);
+  EXPECT_NEAR(followed.metrics["sheet_move_seen_mm"][1].get<double>(), -20.0, 1.0);
+  EXPECT_NEAR(number(followed, "sheet_move_seen_deg"), 8.0, 0.3);
+  EXPECT_GT(number(followed, "truth_coverage"), 0.98);
+  EXPECT_LT(number(followed, "truth_chamfer_mm"), 1.0);
+  EXPECT_LT(number(followed, "plane_position_error_mm"), 2.0);
+}
+
 }  // namespace
 }  // namespace baxter

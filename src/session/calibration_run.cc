@@ -200,8 +200,9 @@ RigCalibrationRun calibrateRig(const RigCalibrationSetup& setup) {
     cMo.push_back(view.seen.cMo);
     rMe.push_back(view.rMe);
   }
-  if (run.views.empty() || !run.views.front().found)
+  if (std::none_of(run.views.begin(), run.views.end(), [](const HandEyeView& v) { return v.found; }))
     return finish("the hand camera did not find the sheet's four dots from the initial pose" +
+                  std::string(run.views.size() > 1 ? " nor from any place of the sheet search" : "") +
                   (run.views.empty() ? std::string() : ": " + run.views.front().outcome));
   run.hand_eye = solveEyeInHand(cMo, rMe);
   if (!run.hand_eye.solved || run.hand_eye.widest_turn_deg < 2.0)

@@ -328,11 +328,41 @@ std::vector<HandEyeView> DrawingSession::handEyeViews(
   };
   if (progress) progress({"calibration views", 0.0, robot_.time()});
   look(Eigen::Isometry3d::Identity(), true);
-  if (!views.front().found) return views;
-  const JointVector from = config_.initial_pose.left;
+  JointVector from = config_.initial_pose.left;
+  if (!views.front().found && !sheetSearchMoves(config_.sheet_search).empty()) {
+    // The four dots not all seen from the initial pose: the sheet search's
+    // places, and the views turned about the first that shows them.
+    RobotState state;
+    readChecked(state);
+    SheetEstimationConfig at_place = config_.sheet_estimation;
+    at_place.max_frames = std::max(config_.sheet_search.pictures_per_place, at_place.frames_to_refine);
+    lookFromSearchPlaces(state.left.position, [&](const Eigen::Isometry3d& move, bool reached) {
+      if (!reached) return false;
+      try {
+        HandEyeView view;
+        view.move = move;
+        view.reached = true;
+        view.seen = estimateSheetPose(robot_, camera_chain_, config_.sheet, at_place);
+        RobotState here;
+        readChecked(here);
+        view.found = true;
+        view.rMe = hand_chain.tipPose(here.left.position);
+        view.outcome = "the four dots seen from a place of the sheet search";
+        views.push_back(view);
+        from = here.left.position;
+        return true;
+      } catch (const SheetNotFound&) {
+        return false;
+      }
+    });
+  }
+  if (!views.back().found) {
+    moveLeftArmTo(config_.initial_pose.left);
+    return views;
+  }
+  const Eigen::Vector3d centre = views.back().seen.cMo.translation();  // the sheet's, from there
   const Eigen::Isometry3d rMc = camera_chain_.tipPose(from);
-  const std::vector<Eigen::Isometry3d> moves =
-      handEyeMoves(calibration, views.front().seen.cMo.translation());
+  const std::vector<Eigen::Isometry3d> moves = handEyeMoves(calibration, centre);
   for (size_t i = 0; i < moves.size(); ++i) {
     if (progress)
       progress({"calibration views", static_cast<double>(i + 1) / (moves.size() + 1), robot_.time()});
@@ -343,7 +373,6 @@ std::vector<HandEyeView> DrawingSession::handEyeViews(
     PoseSolution there = solvePose(camera_chain_, camera, from);
     if (!there.converged) {
       const Eigen::AngleAxisd turn(move.linear());
-      const Eigen::Vector3d centre = views.front().seen.cMo.translation();
       move = Eigen::Translation3d(centre) * Eigen::AngleAxisd(turn.angle() / 2, turn.axis()) *
              Eigen::Translation3d(-centre);
       camera.pose = rMc * move;
@@ -352,7 +381,7 @@ std::vector<HandEyeView> DrawingSession::handEyeViews(
     if (there.converged) moveLeftArmTo(there.q);
     look(move, there.converged);
   }
-  moveLeftArmTo(from);
+  moveLeftArmTo(config_.initial_pose.left);
   return views;
 }
 
@@ -368,6 +397,12 @@ void DrawingSession::estimateSheet(SessionResult& result,
   } else {
     result.sheet = findSheet(result, progress);
     result.camera_before = result.sheet.last_frame;
+    if (result.sheet_search.empty()) {
+      // Seen from the initial pose, as the sheet's tracking sees it: a sheet
+      // moved after this (while it is touched, say) is a move to follow.
+      have_track_reference_ = true;
+      track_reference_ = result.sheet.rMo;
+    }
   }
   result.sheet.rMo = choice.believed(result.sheet.rMo);
   result.sheet_before_touch = result.sheet.rMo;
@@ -555,7 +590,7 @@ bool DrawingSession::trackSheet(SessionResult& result, Eigen::Isometry3d& rMo, c
     return false;
   }
   const Eigen::Isometry3d seen = camera_chain_.tipPose(state.left.position) * pose.cMo;
-  if (!have_track_reference_) {  // the sheet where the drawing began
+  if (!have_track_reference_) {  // the sheet where the drawing began (not seen from here before)
     have_track_reference_ = true;
     track_reference_ = seen;
     return false;

@@ -296,7 +296,9 @@ class DrawingSession {
   // to the frame the camera is mounted on, at the measured joints). The
   // left arm back at the initial pose afterwards; a turn out of the arm's
   // reach is tried at half its angle. When the first look does not find the
-  // dots, it is the only one.
+  // dots, the sheet search's places are looked from (SheetSearchConfig) and
+  // the views turned about the first that shows them, after the failed
+  // first look; when none does, the first look is the only one.
   std::vector<HandEyeView> handEyeViews(const ArmChain& hand_chain, const RigCalibrationConfig& calibration,
                                         const std::function<void(const SessionProgress&)>& progress = {});
 
