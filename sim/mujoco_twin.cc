@@ -161,6 +161,10 @@ MujocoTwin::MujocoTwin(const TwinConfig& config, const std::string& urdf_path, c
   const mjModel* m = scene_->model();
   pen_geom_ = mujocoId(m, mjOBJ_GEOM, "right_pen_tip_contact");
   paper_geom_ = config_.workspace ? mujocoId(m, mjOBJ_GEOM, "paper") : -1;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name && std::string(name).rfind(kRightPenName, 0) == 0) pen_geoms_.push_back(g);
+  }
   if (!config_.pen_contact.solver_friction) {
     pen_friction_ = std::make_unique<PenFriction>(m, pen_geom_, p.pen_friction);
   }
@@ -363,6 +367,28 @@ void MujocoTwin::waitForNextTick() {
     moveSheetInPlane(Eigen::Vector2d(p.sheet_move_mm[0], p.sheet_move_mm[1]) / 1000.0,
                      p.sheet_move_deg * M_PI / 180.0);
   }
+  // The scenario's pen slip, once, with the pen pressing on the paper.
+  if (!pen_slipped_ && p.pen_slip_time_s > 0 && d->time >= p.pen_slip_time_s && truePenForce() > 0.0) {
+    pen_slipped_ = true;
+    slipPen(p.pen_slip_mm / 1000.0);
+  }
+}
+
+void MujocoTwin::slipPen(double along) {
+  mjModel* m = scene_->model();
+  // The pen's axis in the body that holds it: the tip contact's z (the tip
+  // frame is the pen's, turned by nothing; +z away from the gripper).
+  mjtNum axis[3];
+  const mjtNum z[3] = {0, 0, 1};
+  mju_rotVecQuat(axis, z, m->geom_quat + 4 * pen_geom_);
+  for (int g : pen_geoms_) {
+    for (int i = 0; i < 3; ++i) m->geom_pos[3 * g + i] += axis[i] * along;
+  }
+  pen_slip_ += along;
+  const ArmChain model_pen_chain = scene_->robot().armChain("base", "right_pen_tip");
+  true_pen_chain_ = model_pen_chain.withTip(
+      "right_pen_tip", model_pen_chain.lastJointToTip() * Eigen::Translation3d(truePenTipOffset()));
+  mj_forward(m, scene_->data());
 }
 
 void MujocoTwin::read(RobotState& state) {
@@ -518,7 +544,7 @@ Eigen::Isometry3d MujocoTwin::trueHandCameraMount() const {
 }
 
 Eigen::Vector3d MujocoTwin::truePenTipOffset() const {
-  return config_.perturbations.pen_tip_offset_mm / 1000.0;
+  return config_.perturbations.pen_tip_offset_mm / 1000.0 + Eigen::Vector3d(0, 0, pen_slip_);
 }
 
 Eigen::Vector3d MujocoTwin::truePenTip() const {

@@ -124,11 +124,15 @@ class MujocoTwin : public RobotBackend, public SimulationTruth, public SheetInk 
   void updateGravityModels();
   void updateInk();
   void inkSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double width);
+  void slipPen(double along);
   void prepareCameraPicture(TwinCamera camera);
   cv::Mat drawCameraPicture(TwinCamera camera);
 
   TwinConfig config_;
   bool sheet_moved_ = false;  // the scenario's sheet move (Perturbations::sheet_move_time_s) is done
+  double pen_slip_ = 0.0;     // m along the pen, once the scenario's slip (pen_slip_time_s) happened
+  bool pen_slipped_ = false;
+  std::vector<int> pen_geoms_;  // the pen's and its tip's geoms, which a slip moves
   std::unique_ptr<TwinScene> scene_;
   std::unique_ptr<Arm> left_;
   std::unique_ptr<Arm> right_;

@@ -173,6 +173,31 @@ TEST(DrawingRun, AReportedLensIsTakenOutOfThePicturesAndAnUnreportedOneMisleadsT
   EXPECT_LT(unreported.value("coverage", 1.0), 0.5) << "the camera's judgement misled too";
 }
 
+// The pen slips 3 mm into the gripper halfway through the smiley, while it
+// presses on the paper: the impedance controller, which presses with a
+// force, draws on as if nothing happened; the position controller, which
+// aims at where the model puts the paper, lifts the pen off it for the rest
+// of the drawing (unslipped it covers 0.989, README's matrix table).
+TEST(DrawingRun, APenThatSlipsInTheGripperIsFollowedByTheForceAndLostByThePosition) {
+  auto draw = [](ControllerType type) {
+    Scenario scenario = loadScenario(std::string(BAXTER_SOURCE_DIR) + "/scenarios/default.yaml");
+    scenario.controller.type = type;
+    scenario.twin.perturbations.pen_slip_time_s = 45.0;  // the drawing runs from about 33 s to 66 s
+    scenario.twin.perturbations.pen_slip_mm = -3.0;
+    MujocoTwin twin(scenario.twin);
+    const DrawingRunResult run = runDrawing(scenario, planScenario(scenario), twinSetup(twin, twin));
+    EXPECT_TRUE(run.session.completed) << run.session.stop_reason;
+    EXPECT_NEAR(twin.truePenTipOffset().z(), -0.003, 1e-12) << "the pen slipped";
+    return run.metrics;
+  };
+  const nlohmann::json force = draw(ControllerType::kImpedance);
+  EXPECT_GT(force.value("truth_coverage", 0.0), 0.98);
+  EXPECT_LT(force.value("truth_longest_break_mm", 99.0), 1.0);
+  const nlohmann::json position = draw(ControllerType::kPosition);
+  EXPECT_LT(position.value("truth_coverage", 1.0), 0.9);
+  EXPECT_GT(position.value("truth_longest_break_mm", 0.0), 50.0);
+}
+
 // The final picture: close over the sheet in 1280x800 at under 0.7 mm per
 // pixel; from the initial pose in the estimate's 640x400 window when the
 // scenario asks for it or the camera refuses the mode, saying why. The left

@@ -24,7 +24,10 @@ draw none_position "" ""
 ref=$out/none_position/metrics.json  # where the unperturbed drawing lies
 row() {  # name, label, correction, lines without, lines with, options without, options with
   draw "$1" "$4" "$6"
+  local without_controller=$controller
+  controller=${with_controller:-$controller}  # a row whose correction is another controller
   draw "$1_corrected" "$5" "$7"
+  controller=$without_controller
   python3 - "$ref" "$out/$1/metrics.json" "$out/$1_corrected/metrics.json" "$2" "$3" <<'PY'
 import json, math, sys
 def load(path):
@@ -64,6 +67,11 @@ row believed_tilt "sheet believed tilted 2° (position control)" "the touch (vis
 long="perturbations:\n  pen_tip_offset_mm: [0, 0, 5]\n"
 row pen_long "pen 5 mm longer than its model (position control)" "the touch (visual_then_touch)" \
   "$visual$long" "$touch$long" "" ""
+slip="perturbations:\n  pen_slip_time_s: 45\n  pen_slip_mm: -3\n"
+with_controller=impedance
+row pen_slip "pen slips 3 mm into the gripper mid-drawing (position control)" \
+  "a force-controlled pen (impedance)" "$slip" "$slip" "" ""
+with_controller=
 controller=impedance  # the default's
 draw none "" ""
 ref=$out/none/metrics.json

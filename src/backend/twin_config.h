@@ -151,6 +151,12 @@ struct Perturbations {
   // held off-centre or tilted in the gripper (x, y) or longer than its
   // model (z). The pen's body, its tip and its contact are moved by it.
   Eigen::Vector3d pen_tip_offset_mm = Eigen::Vector3d::Zero();
+  // The pen slips in the gripper: at the first tick after pen_slip_time_s
+  // (0: never) with the pen pressing on the paper, it slides along its own
+  // axis by pen_slip_mm (negative: into the gripper, the tip nearer the
+  // hand), and stays so; the robot's model does not know.
+  double pen_slip_time_s = 0.0;
+  double pen_slip_mm = 0.0;
   // The left hand camera's lens (plumb_bob k1, k2, p1, p2, k3 on the
   // normalised image coordinates, as Baxter's camera_info states it; its
   // factory calibration: 0.02909, -0.08375, -0.00109, 0.00255, 0.03253):
@@ -179,6 +185,8 @@ struct Perturbations {
     a.numbers("sheet_move_mm", sheet_move_mm, -100, 100);
     a.number("sheet_move_deg", sheet_move_deg, -30, 30);
     a.point("pen_tip_offset_mm", pen_tip_offset_mm, -30, 30);
+    a.number("pen_slip_time_s", pen_slip_time_s, 0, 3600);
+    a.number("pen_slip_mm", pen_slip_mm, -20, 20);
     a.numbers("lens_distortion", lens_distortion, -1, 1);
     a.boolean("lens_distortion_reported", lens_distortion_reported);
   }
