@@ -213,6 +213,14 @@ Eigen::Vector2d shiftOf(const DrawingRunResult& run) {
   return Eigen::Vector2d(shift.at(0).get<double>(), shift.at(1).get<double>());
 }
 
+// calibrate's own marks (a rectangle about the drawing's centre) in the twin.
+RigCalibrationRun calibrateInTwin(const Scenario& scenario, MujocoTwin& twin) {
+  const Eigen::Vector2d centre =
+      Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
+  return calibrateForScenario(scenario, test::twinSetup(twin, twin),
+                              calibrationMarkPlaces(scenario.calibration, centre));
+}
+
 // The goal: a mount up to 10 mm and 2 degrees off and a pen tip 5 mm
 // off leave the drawing within 1 mm of where the same drawing lands with
 // neither (the controllers' own lag puts that 0.4 mm off the plan).
@@ -228,11 +236,7 @@ TEST(RigCalibration, AMountAndAPenTipOffTheirModelAreCalibratedAndTheDrawingLand
   RigCalibration calibration;
   {
     MujocoTwin twin(scenario.twin);
-    const DrawingRunSetup setup = test::twinSetup(twin, twin);
-    const Eigen::Vector2d centre =
-        Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
-    const RigCalibrationRun run =
-        calibrateForScenario(scenario, setup, calibrationMarkPlaces(scenario.calibration, centre));
+    const RigCalibrationRun run = calibrateInTwin(scenario, twin);
     ASSERT_TRUE(run.calibrated) << run.failure;
     calibration = run.calibration;
     nlohmann::json figures;
@@ -274,11 +278,7 @@ TEST(RigCalibration, ViewsTurnAboutAPlaceOfTheSheetSearchWhenTheInitialPoseDoesN
   Scenario scenario = defaultScenario();
   scenario.twin.perturbations.camera_offset_mm = {0.0, 0.0, -30.0};
   MujocoTwin twin(scenario.twin);
-  const DrawingRunSetup setup = test::twinSetup(twin, twin);
-  const Eigen::Vector2d centre =
-      Eigen::Vector2d(scenario.input.centre_mm[0], scenario.input.centre_mm[1]) / 1000;
-  const RigCalibrationRun run =
-      calibrateForScenario(scenario, setup, calibrationMarkPlaces(scenario.calibration, centre));
+  const RigCalibrationRun run = calibrateInTwin(scenario, twin);
   ASSERT_GE(run.views.size(), 2u);
   EXPECT_FALSE(run.views.front().found) << "the premise: the initial pose does not show the dots";
   EXPECT_TRUE(run.views[1].found);
