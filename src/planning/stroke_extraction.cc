@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,9 +29,16 @@ bool isDrawingImageFormat(const std::vector<unsigned char>& b) {
     if (b.size() < at + magic.size()) return false;
     return std::equal(magic.begin(), magic.end(), b.begin() + static_cast<long>(at));
   };
+  // OpenCV tries its decoders in turn, each by its own signature: bytes
+  // that pass the check here but fail the format's own decoder's (a PNM
+  // without the white space after its magic) go on to the next decoders,
+  // and GDCM's signature sits at byte 128, where any of these can have it
+  // (a fuzzed "P4" with "DICM" there aborted the program in GDCM). So the
+  // PNM check is OpenCV's own, and DICOM's signature is refused anywhere.
+  if (starts({'D', 'I', 'C', 'M'}, 128)) return false;
   return starts({0x89, 'P', 'N', 'G'}) || starts({0xFF, 0xD8, 0xFF}) || starts({'B', 'M'}) ||
          starts({'I', 'I', 0x2A, 0x00}) || starts({'M', 'M', 0x00, 0x2A}) ||
-         (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7') ||
+         (b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && std::isspace(b[2])) ||
          (starts({'R', 'I', 'F', 'F'}) && starts({'W', 'E', 'B', 'P'}, 8));
 }
 
